@@ -4,9 +4,8 @@
 # time, seeded from fuzz/corpus/<target>/.
 #
 # fuzz_case_file: parse_case + validation + one exact solve at one speed + the result writers.
-# fuzz_report_definition: to come with the report definitions (issue 5); add it here as
-#   rotor_add_fuzzer(fuzz_report_definition fuzz_report_definition.cpp <libs>) with a corpus in
-#   fuzz/corpus/report_definition/, and scripts/fuzz runs it as well.
+# fuzz_report_definition: load_report_definition + check_case_references on a report.toml beside
+#   copies of the case files of cases/thesis/ and tests/report/ (no solve, no drawing).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ROTOR_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -20,3 +19,5 @@ function(rotor_add_fuzzer name source)
 endfunction()
 
 rotor_add_fuzzer(fuzz_case_file fuzz_case_file.cpp rotor::io nlohmann_json::nlohmann_json)
+rotor_add_fuzzer(fuzz_report_definition fuzz_report_definition.cpp rotor::report)
+target_compile_definitions(fuzz_report_definition PRIVATE ROTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

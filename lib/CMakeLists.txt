@@ -9,9 +9,11 @@ add_library(rotor_core STATIC
   src/model/mesh.cpp
   src/numerics/element_stiffness.cpp
   src/numerics/band_matrix.cpp
+  src/numerics/system_assembler.cpp
   src/numerics/dynamic_stiffness.cpp
   src/numerics/symmetric_band_matrix.cpp
   src/numerics/element_shape.cpp
+  src/numerics/transfer_matrix.cpp
   src/numerics/fe_beam_element.cpp
   src/numerics/fe_assembly.cpp
   src/analysis/orbit.cpp

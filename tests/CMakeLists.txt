@@ -27,6 +27,7 @@ rotor_add_test(critical_speeds_test SOURCES critical_speeds_test.cpp LIBS rotor:
 rotor_add_test(critical_speed_literature_test SOURCES critical_speed_literature_test.cpp LIBS rotor::io)
 rotor_add_test(symmetric_band_matrix_test SOURCES symmetric_band_matrix_test.cpp LIBS rotor::core)
 rotor_add_test(element_shape_test SOURCES element_shape_test.cpp LIBS rotor::core)
+rotor_add_test(transfer_matrix_test SOURCES transfer_matrix_test.cpp LIBS rotor::core)
 rotor_add_test(deflected_shape_test SOURCES deflected_shape_test.cpp LIBS rotor::core)
 rotor_add_test(mode_label_test SOURCES mode_label_test.cpp LIBS rotor::io)
 rotor_add_test(critical_speed_map_test SOURCES critical_speed_map_test.cpp LIBS rotor::io)

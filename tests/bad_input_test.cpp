@@ -10,9 +10,14 @@
 //   # generate: 104857600
 // which writes a file of that many bytes (TOML comment lines) to a temporary folder at test time;
 // {generated} in the command and the stderr line is its path.
+//
+// Report definitions name case files in their own folder, so each is an entry of its own folder:
+// tests/bad_input/reports/<name>/report.toml (the entry, with the header above; the test is
+// named report_<name>) beside the case files it names.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +32,7 @@ namespace fs = std::filesystem;
 
 struct Expectation {
   std::string file;  // relative to the source tree, as it appears in messages
+  std::string name;  // the test's name
   std::string command;
   int exit_code = -1;
   std::string stderr_text;
@@ -36,30 +42,44 @@ struct Expectation {
 // GoogleTest names a failing case by its file rather than by the bytes of the struct.
 void PrintTo(const Expectation& e, std::ostream* os) { *os << e.file; }
 
+// The entry `file` (relative to the source tree): its header lines.
+Expectation read_entry(const std::string& file, const std::string& name) {
+  Expectation e;
+  e.file = file;
+  e.name = name;
+  std::ifstream in(fs::path(ROTOR_SOURCE_DIR) / file, std::ios::binary);
+  std::string line;
+  auto value = [&](const char* prefix) -> std::string* {
+    static std::string out;
+    if (line.rfind(prefix, 0) != 0) return nullptr;
+    out = line.substr(std::string(prefix).size());
+    return &out;
+  };
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) != 0) break;
+    if (auto* v = value("# command: ")) e.command = *v;
+    if (auto* v = value("# exit: ")) e.exit_code = std::stoi(*v);
+    if (auto* v = value("# stderr: ")) e.stderr_text = *v + "\n";
+    if (auto* v = value("# generate: ")) e.generate_bytes = std::stoll(*v);
+  }
+  return e;
+}
+
 std::vector<Expectation> catalogue() {
   std::vector<Expectation> cases;
   const fs::path dir = fs::path(ROTOR_SOURCE_DIR) / "tests" / "bad_input";
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().filename().string().rfind("README", 0) == 0) continue;
-    Expectation e;
-    e.file = "tests/bad_input/" + entry.path().filename().string();
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::string line;
-    auto value = [&](const char* prefix) -> std::string* {
-      static std::string out;
-      if (line.rfind(prefix, 0) != 0) return nullptr;
-      out = line.substr(std::string(prefix).size());
-      return &out;
-    };
-    while (std::getline(in, line)) {
-      if (line.rfind("#", 0) != 0) break;
-      if (auto* v = value("# command: ")) e.command = *v;
-      if (auto* v = value("# exit: ")) e.exit_code = std::stoi(*v);
-      if (auto* v = value("# stderr: ")) e.stderr_text = *v + "\n";
-      if (auto* v = value("# generate: ")) e.generate_bytes = std::stoll(*v);
-    }
-    cases.push_back(e);
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("README", 0) == 0 || entry.is_directory()) continue;
+    cases.push_back(read_entry("tests/bad_input/" + name, entry.path().stem().string()));
   }
+  if (fs::is_directory(dir / "reports"))
+    for (const auto& entry : fs::directory_iterator(dir / "reports")) {
+      if (!entry.is_directory()) continue;
+      const std::string name = entry.path().filename().string();
+      cases.push_back(
+          read_entry("tests/bad_input/reports/" + name + "/report.toml", "report_" + name));
+    }
   std::sort(cases.begin(), cases.end(),
             [](const Expectation& a, const Expectation& b) { return a.file < b.file; });
   return cases;
@@ -78,8 +98,7 @@ TEST_P(BadInput, IsRejectedWithOneClearMessageAndNothingWritten) {
   const Expectation& e = GetParam();
   ASSERT_FALSE(e.command.empty()) << e.file << " has no '# command:' line";
   ASSERT_NE(e.exit_code, -1) << e.file << " has no '# exit:' line";
-  const fs::path out =
-      fs::path(::testing::TempDir()) / ("bad_input_" + fs::path(e.file).stem().string());
+  const fs::path out = fs::path(::testing::TempDir()) / ("bad_input_" + e.name);
   fs::remove_all(out);
   fs::create_directories(out);
   const fs::path err = out.string() + ".stderr";
@@ -112,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue,
                          BadInput,
                          ::testing::ValuesIn(catalogue()),
                          [](const ::testing::TestParamInfo<Expectation>& info) {
-                           return fs::path(info.param.file).stem().string();
+                           return info.param.name;
                          });
 
 }  // namespace

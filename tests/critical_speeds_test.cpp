@@ -160,13 +160,17 @@ Rotor stepped_rotor(int elements) {
   return rotor;
 }
 
-// The exact method does not depend on the subdivision: sections in 1, 3 and 10 elements give the
+// The exact method does not depend on the subdivision: one exact element per section (the solve
+// mesh) and sections assembled from 3 and 10 exact elements (Discretization::kElements) give the
 // same critical speeds to 1e-9 (the bisection tolerance is 1e-12; the rest is rounding).
 TEST(CriticalSpeeds, SubdivisionDoesNotChangeCriticalSpeeds) {
   const CriticalSpeeds one = critical_speeds(stepped_rotor(1), {0.0, 8, {}});
   ASSERT_EQ(one.spin_speeds.size(), 8u);
   for (int elements : {3, 10}) {
-    const CriticalSpeeds many = critical_speeds(stepped_rotor(elements), {0.0, 8, {}});
+    const Rotor rotor = stepped_rotor(elements);
+    CriticalSpeedSolver solver(rotor, {}, Discretization::kElements);
+    ASSERT_EQ(solver.mesh().elements.size(), elements * rotor.sections.size());
+    const CriticalSpeeds many = solver.find(0.0, 8);
     ASSERT_EQ(many.spin_speeds.size(), 8u);
     for (std::size_t k = 0; k < 8; ++k)
       EXPECT_TRUE(relatively_near(many.spin_speeds[k], one.spin_speeds[k], 1e-9))

@@ -101,7 +101,7 @@ TEST(DeflectedShape, ResponseShapeInsideMatchesFinerMeshNodes) {
   const ResponseShape coarse = response_shape(rotor, speed);
   ASSERT_NE(coarse.status, SolveStatus::kSingular);
   const Rotor fine = subdivided(rotor, 4);  // nodes at z = k L / 8
-  UnbalanceResponseSolver solver(fine);
+  UnbalanceResponseSolver solver(fine, Discretization::kElements);
   const PointSolution solution = solver.solve(speed);
   double largest = 0.0;
   for (const auto& x : coarse.shape.x) largest = std::max(largest, std::abs(x));

@@ -27,15 +27,12 @@ using rotor::testing::relatively_near;
 double major_at(
     const Rotor& rotor, Formulation model, int per_section, std::size_t node, double rpm) {
   std::complex<double> x, y;
-  if (model == Formulation::kExact) {
-    UnbalanceResponseSolver solver(rotor);
-    EXPECT_NE(solver.node_displacement(rpm_to_rad_per_s(rpm), node, &x, &y),
-              SolveStatus::kSingular);
-  } else {
-    FeUnbalanceResponseSolver solver(rotor, {per_section, BeamTheory::kEulerBernoulli});
-    EXPECT_NE(solver.node_displacement(rpm_to_rad_per_s(rpm), node, &x, &y),
-              SolveStatus::kSingular);
-  }
+  UnbalanceResponseSolver solver =
+      model == Formulation::kExact
+          ? UnbalanceResponseSolver(rotor)
+          : UnbalanceResponseSolver(std::make_shared<FeAssembler>(
+                rotor, FeOptions{per_section, BeamTheory::kEulerBernoulli}));
+  EXPECT_NE(solver.node_displacement(rpm_to_rad_per_s(rpm), node, &x, &y), SolveStatus::kSingular);
   return whirl_orbit(x, y).major;
 }
 

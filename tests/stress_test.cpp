@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <vector>
 
 #include "rotor/analysis/unbalance_response.hpp"
@@ -76,23 +77,28 @@ bool finite(const NodeResponse& r) {
 }
 
 // Pinned-pinned Bernoulli-Euler beam under a harmonic point force F at z = a, deflection at
-// the load point, by its modal sum (Timoshenko, Young & Weaver, Vibration Problems in
-// Engineering, 5.12) with omega_n = (n pi / L)^2 sqrt(E I / rho A):
-//   w(a) = sum_n (2 / (rho A L)) sin^2(n pi a / L) F / (omega_n^2 - Omega^2).
-// Written in the mode-acceleration form, the static deflection F a^2 b^2 / (3 L E I) (Roark,
-// Table 8.1 case 1e; b = L - a) plus sum_n (2 / (rho A L)) sin^2 F Omega^2 / (omega_n^2
-// (omega_n^2 - Omega^2)), whose terms fall as n^-8: 20000 terms leave nothing at double precision
-// even at lambda L = 340 over the whole shaft.
-double modal_sum_deflection(double force, double a, double spin_speed) {
+// z <= a, by its modal sum (Timoshenko, Young & Weaver, Vibration Problems in Engineering, 5.12)
+// with omega_n = (n pi / L)^2 sqrt(E I / rho A):
+//   w(z) = sum_n (2 / (rho A L)) sin(n pi a / L) sin(n pi z / L) F / (omega_n^2 - Omega^2).
+// Written in the mode-acceleration form, the static deflection F b z (L^2 - b^2 - z^2) / (6 L E I)
+// (Roark, Table 8.1 case 1e; b = L - a; F a^2 b^2 / (3 L E I) at z = a) plus
+// sum_n (2 / (rho A L)) sin sin F Omega^2 / (omega_n^2 (omega_n^2 - Omega^2)), whose terms fall
+// as n^-8: 20000 terms leave nothing at double precision even at lambda L = 340 over the whole
+// shaft.
+double modal_sum_deflection(double force, double a, double spin_speed, double z) {
   const double b = kLength - a;
   long double w = 0.0L;
   for (int n = 20000; n >= 1; --n) {  // smallest terms first
     const long double wn2 = std::pow(n * kPi / kLength, 4) * (ei() / rho_a());
-    const long double s = std::sin(n * kPi * a / kLength);
+    const long double s = std::sin(n * kPi * a / kLength) * std::sin(n * kPi * z / kLength);
     const long double omega2 = static_cast<long double>(spin_speed) * spin_speed;
-    w += 2.0L / (rho_a() * kLength) * s * s * force * omega2 / (wn2 * (wn2 - omega2));
+    w += 2.0L / (rho_a() * kLength) * s * force * omega2 / (wn2 * (wn2 - omega2));
   }
-  return static_cast<double>(w) + force * a * a * b * b / (3 * kLength * ei());
+  return static_cast<double>(w) +
+         force * b * z * (kLength * kLength - b * b - z * z) / (6 * kLength * ei());
+}
+double modal_sum_deflection(double force, double a, double spin_speed) {
+  return modal_sum_deflection(force, a, spin_speed, a);
 }
 
 // lambda L up to 200 in one element: the exact elements agree with the pinned-pinned modal sum
@@ -184,27 +190,89 @@ TEST(Stress, TinySpeedsGiveTheStaticDeflectionTimesOmegaSquared) {
   EXPECT_TRUE(finite(on_springs));
 }
 
-// Subdividing the sections (elements = n) changes only the rounding: the exact method gives the
-// same response for any n. The equilibrated matrix's condition number grows like n^4 (a
-// fourth-order operator on elements of length L / n), and the forward error with it, eps n^4
-// (measured: 5e-8 at n = 100, 1e-5 at n = 300). So: up to 50 elements per section the response
-// equals the 1-element one to 1e-7; at 10^4 elements the status must say what the numbers are
-// worth (ok: within 1e-6; ill-conditioned: within 1e-3; singular: no values), never a NaN.
-TEST(Stress, SubdividedSectionsMatchOneElementOrSaySo) {
+// 10^4 elements (5000 per section) solve on one exact element per section (mesh.hpp,
+// Discretization::kSections), so the results do not degrade with the element count: across a
+// 401-point sweep through the first three critical speeds of the pinned shaft every point is ok,
+// finite, and agrees with the modal sum (the independent solution above; 1e-8, its agreement
+// with the exact elements amplified by the resonances the grid passes close to).
+TEST(Stress, TenThousandElementsAreAsAccurateAsOne) {
+  const Rotor ten_thousand = shaft(-1.0, 5000);
+  const double w1 = speed_for_lambda_l(kPi, kLength);
+  std::vector<double> speeds;
+  for (int k = 0; k <= 400; ++k) speeds.push_back((0.013 + k * 9.7 / 400) * w1);
+  const UnbalanceResponse r = unbalance_response(ten_thousand, speeds);
+  ASSERT_EQ(r.singular_count(), 0u);
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    ASSERT_EQ(r.status[k], SolveStatus::kOk) << k;
+    const double expected =
+        modal_sum_deflection(kUnbalance * speeds[k] * speeds[k], kSplit, speeds[k]);
+    EXPECT_TRUE(relatively_near(r.x_at(k, 1).real(), expected, 1e-8)) << k;
+  }
+}
+
+// 10^4 distinct sections (the same shaft cut into 5000 + 5000 sections, every one its own
+// section, as a taper approximated by steps would be): runs of short sections are condensed by
+// transfer matrices (dynamic_stiffness.hpp), whose error grows like n eps rather than the
+// assembled band's eps n^4 (with which every point of this sweep would read singular). Every
+// point of the sweep is ok and agrees with the modal sum at the unbalance node (user node 5000)
+// and inside a condensed run (user node 2000, z = 0.2 m) to 1e-8 of the response at the unbalance,
+// as the one-element rotor does.
+TEST(Stress, TenThousandSectionsAreAsAccurateAsTwo) {
+  Rotor rotor = shaft(-1.0);
+  const std::vector<Section> halves = rotor.sections;
+  rotor.sections.clear();
+  for (const Section& half : halves) {
+    Section piece = half;
+    piece.length = half.length / 5000;
+    rotor.sections.insert(rotor.sections.end(), 5000, piece);
+  }
+  rotor.bearings[1].node = 10000;
+  rotor.unbalances[0].node = 5000;
+  const double w1 = speed_for_lambda_l(kPi, kLength);
+  std::vector<double> speeds;
+  for (int k = 0; k <= 100; ++k) speeds.push_back((0.013 + k * 9.7 / 100) * w1);
+  const UnbalanceResponse r = unbalance_response(rotor, speeds);
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    ASSERT_EQ(r.status[k], SolveStatus::kOk) << k;
+    const double expected =
+        modal_sum_deflection(kUnbalance * speeds[k] * speeds[k], kSplit, speeds[k]);
+    EXPECT_TRUE(relatively_near(r.x_at(k, 5000).real(), expected, 1e-8)) << k;
+    const double inside =
+        modal_sum_deflection(kUnbalance * speeds[k] * speeds[k], kSplit, speeds[k], 0.2);
+    EXPECT_LT(std::abs(r.x_at(k, 2000).real() - inside), 1e-8 * std::abs(expected)) << k;
+  }
+}
+
+// The same rotor assembled as a chain of its sub-elements (Discretization::kElements, what the
+// shapes fall back to at an element pole) gives the one-element response to rounding, but the
+// chain's equilibrated matrix has a condition number growing like n^4 (a fourth-order operator
+// on elements of length L / n), and the forward error with it, eps n^4 (measured: 5e-8 at
+// n = 100, 1e-5 at n = 300). So: up to 50 elements per section the chain equals the one element
+// to 1e-7; at 10^4 elements its status must say what the numbers are worth (ok: within 1e-6;
+// ill-conditioned: within 1e-3; singular: no values), never a NaN.
+TEST(Stress, SubdividedChainMatchesOneElementOrSaysSo) {
   const Rotor coarse = shaft(1e7);
   const double w1 = speed_for_lambda_l(kPi, kLength);
   const std::vector<double> speeds = {0.3 * w1, 1.7 * w1, 3.2 * w1};
+  auto chain_at = [](const Rotor& rotor, double w) {
+    UnbalanceResponseSolver solver(rotor, Discretization::kElements);
+    NodeResponse r;
+    r.status = solver.node_displacement(w, 1, &r.x, &r.y);
+    return r;
+  };
   for (int n : {2, 10, 50}) {
     const Rotor fine = shaft(1e7, n);
     for (double w : speeds) {
-      const NodeResponse a = response_at(coarse, w, 1), b = response_at(fine, w, 1);
+      const NodeResponse a = response_at(coarse, w, 1), b = chain_at(fine, w);
       ASSERT_EQ(b.status, SolveStatus::kOk) << n;
       EXPECT_LT(std::abs(b.x - a.x) + std::abs(b.y - a.y), 1e-7 * (std::abs(a.x) + std::abs(a.y)))
           << n << " elements per section";
     }
   }
   const Rotor ten_thousand = shaft(1e7, 5000);  // 10^4 elements
-  const UnbalanceResponse r = unbalance_response(ten_thousand, speeds);
+  const auto chain =
+      std::make_shared<DynamicStiffnessAssembler>(ten_thousand, Discretization::kElements);
+  const UnbalanceResponse r = unbalance_response(chain, speeds);
   for (std::size_t k = 0; k < speeds.size(); ++k) {
     const NodeResponse a = response_at(coarse, speeds[k], 1);
     const double scale = std::abs(a.x) + std::abs(a.y);

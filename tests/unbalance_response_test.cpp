@@ -118,18 +118,68 @@ TEST(UnbalanceResponse, ThesisCase2IsIndependentOfTheNumberOfElements) {
   }
 }
 
-// Subdividing sections (elements = n) does not change the answer either.
+// Subdividing sections (elements = n) does not change the answer either: the exact element of a
+// whole section (the solve mesh, Discretization::kSections) equals the chain of its 7 exact
+// sub-elements assembled and solved as a system (Discretization::kElements).
 TEST(UnbalanceResponse, SubdividedSectionsGiveTheSameResponse) {
   Case c = load_thesis_case("case2-full-2el");
   UnbalanceResponseSolver coarse(c.rotor);
   Rotor fine = c.rotor;
   for (Section& s : fine.sections) s.elements = 7;
-  UnbalanceResponseSolver subdivided(fine);
+  UnbalanceResponseSolver subdivided(fine, Discretization::kElements);
+  ASSERT_EQ(subdivided.assembler().mesh().elements.size(), 7 * c.rotor.sections.size());
   for (double rpm : {2000.0, 5600.0, 12000.0}) {
     std::complex<double> x1, y1, x2, y2;
     coarse.node_displacement(rpm_to_rad_per_s(rpm), 1, &x1, &y1);
     subdivided.node_displacement(rpm_to_rad_per_s(rpm), 1, &x2, &y2);
     EXPECT_LT(std::abs(x2 - x1) + std::abs(y2 - y1), 1e-9 * (std::abs(x1) + std::abs(y1)));
+  }
+}
+
+// The condensed solve (runs of short sections joined through transfer matrices,
+// dynamic_stiffness.hpp) and the whole band of the same section mesh give the same displacement
+// at every node, between and at point effects, on a stepped rotor of 60 sections with three
+// gyroscopic disks, cross-coupled damped bearings and an unbalance, over speeds that make the
+// runs anything from the whole shaft between disks to single sections. 1e-9 of the largest
+// response: the whole band of 60 elements is itself accurate to ~1e-11.
+TEST(UnbalanceResponse, CondensedChainsEqualTheWholeBand) {
+  Case c = load_thesis_case("case2-full-2el");
+  Rotor rotor;
+  const Section base = c.rotor.sections.front();
+  for (int s = 0; s < 60; ++s) {
+    Section piece = base;
+    piece.length = 2.0 * base.length / 60;
+    const double d = base.outer_diameter * (0.8 + 0.4 * std::sin(0.1 * s));
+    piece.outer_diameter = d;
+    piece.area = circular_area(d, 0.0);
+    piece.second_moment = circular_second_moment(d, 0.0);
+    rotor.sections.push_back(piece);
+  }
+  rotor.bearings = c.rotor.bearings;
+  rotor.bearings[0].node = 3;
+  rotor.bearings[1].node = 57;
+  for (std::size_t node : {15u, 30u, 44u}) {
+    Disk disk;
+    disk.node = node;
+    disk.mass = 20.0;
+    disk.transverse_inertia = 0.2;
+    disk.polar_inertia = 0.35;
+    rotor.disks.push_back(disk);
+  }
+  rotor.unbalances = {{30, 1e-4, 0.4}, {15, 5e-5, 2.0}};
+  ASSERT_TRUE(validate(rotor).empty());
+  UnbalanceResponseSolver condensed(rotor);
+  UnbalanceResponseSolver whole(
+      std::make_shared<DynamicStiffnessAssembler>(rotor, Discretization::kSections, false));
+  for (double rpm : {300.0, 2500.0, 5600.0, 9000.0, 20000.0, 60000.0, 200000.0}) {
+    const PointSolution a = condensed.solve(rpm_to_rad_per_s(rpm));
+    const PointSolution b = whole.solve(rpm_to_rad_per_s(rpm));
+    ASSERT_EQ(a.status, SolveStatus::kOk) << rpm;
+    ASSERT_EQ(b.status, SolveStatus::kOk) << rpm;
+    double largest = 0.0;
+    for (const auto& q : b.dofs) largest = std::max(largest, std::abs(q));
+    for (std::size_t i = 0; i < a.dofs.size(); ++i)
+      EXPECT_LT(std::abs(a.dofs[i] - b.dofs[i]), 1e-9 * largest) << rpm << " rpm, DOF " << i;
   }
 }
 

@@ -12,7 +12,9 @@ namespace rotor::bench {
 // The benchmark rotor with `elements` shaft elements (>= 1): min(20, elements) sections of
 // 0.1 m, each divided into elements / sections equal elements (`elements` must be a multiple of
 // the section count when above 20). Elements inside one section share (L, EI, rho A), as in any
-// real model whose sections are subdivided for mode-shape resolution.
+// real model whose sections are subdivided for mode-shape resolution. The exact path solves it
+// on one element per section (mesh.hpp, Discretization::kSections); the finite element path on
+// all `elements`.
 Rotor benchmark_rotor(std::size_t elements);
 
 // The same shaft with every element its own section (distinct diameters along a taper), the

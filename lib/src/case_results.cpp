@@ -1,8 +1,13 @@
 #include "rotor/case_results.hpp"
 
-#include "rotor/analysis/fe_unbalance_response.hpp"
+#include <memory>
+
 #include "rotor/analysis/one_mass_model.hpp"
+#include "rotor/analysis/response_peaks.hpp"
+#include "rotor/analysis/unbalance_response.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/numerics/dynamic_stiffness.hpp"
+#include "rotor/numerics/fe_assembly.hpp"
 
 namespace rotor {
 
@@ -12,26 +17,21 @@ CaseResults run_case(const Case& c, const ProgressCallback& progress) {
     std::vector<double> spin_speeds;
     spin_speeds.reserve(c.sweep_rpm.size());
     for (double rpm : c.sweep_rpm) spin_speeds.push_back(rpm_to_rad_per_s(rpm));
-    if (c.analysis.model == Formulation::kFiniteElement) {
-      results.response = fe_unbalance_response(c.rotor, c.analysis.fe, spin_speeds);
-      for (std::size_t node : c.stations) {
-        std::vector<ResponsePeak> peaks =
-            fe_response_peaks(c.rotor, c.analysis.fe, results.response, node);
-        results.peaks.insert(results.peaks.end(), peaks.begin(), peaks.end());
-      }
-    } else if (c.analysis.model == Formulation::kOneMass) {
+    if (c.analysis.model == Formulation::kOneMass) {
       results.response = one_mass_response(*c.one_mass, spin_speeds);
       for (std::size_t node : c.stations) {
         std::vector<ResponsePeak> peaks = one_mass_peaks(*c.one_mass, results.response, node);
         results.peaks.insert(results.peaks.end(), peaks.begin(), peaks.end());
       }
     } else {
-      results.response = unbalance_response(c.rotor, spin_speeds, progress);
-      UnbalanceResponseSolver solver(c.rotor);
-      for (std::size_t node : c.stations) {
-        std::vector<ResponsePeak> peaks = response_peaks(solver, results.response, node);
-        results.peaks.insert(results.peaks.end(), peaks.begin(), peaks.end());
-      }
+      std::shared_ptr<const SystemAssembler> assembler;
+      if (c.analysis.model == Formulation::kFiniteElement)
+        assembler = std::make_shared<FeAssembler>(c.rotor, c.analysis.fe);
+      else
+        assembler = std::make_shared<DynamicStiffnessAssembler>(c.rotor);
+      results.response = unbalance_response(assembler, spin_speeds, progress);
+      UnbalanceResponseSolver solver(assembler);
+      results.peaks = response_peaks(solver, results.response, c.stations);
     }
   }
   if (!c.campbell_rpm.empty()) {  // eigenanalysis always uses the finite element model

@@ -36,6 +36,9 @@ void write_report(const OutputFolder& folder, const report::BuiltReport& built) 
 int definition_report(const std::string& path, const CommonOptions& common) {
   const report::ReportDefinition definition = report::load_report_definition(path);
   report::Evaluator evaluator(fs::path(path).parent_path());
+  // Every bad reference fails here, before any solve (a typo in the last figure should not cost
+  // a whole report's computation).
+  report::check_case_references(definition, evaluator);
   const report::BuiltReport built = report::build_definition_report(definition, evaluator);
   OutputFolder folder(common.out_dir, definition.name);
   write_report(folder, built);

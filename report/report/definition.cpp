@@ -4,6 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <map>
 #include <string_view>
 
 #include "report/content_hash.hpp"
@@ -62,7 +67,8 @@ int small_integer(TableReader& r, std::string_view key, int lo, int hi, int fall
 std::size_t node_number(TableReader& r, std::string_view key) {
   const std::optional<std::int64_t> v = r.optional_integer(key);
   if (!v) r.fail(key, "is required (a node number, 1 = the left end)");
-  if (*v < 1 || *v > 100000) r.fail(key, fmt::format("must be a node number >= 1, got {}", *v));
+  if (*v < 1 || *v > 100000)
+    r.fail(key, fmt::format("must be a node number from 1 (the left end) to 100000, got {}", *v));
   return static_cast<std::size_t>(*v - 1);
 }
 
@@ -96,6 +102,27 @@ std::optional<plot::Domain> read_domain(TableReader& r, std::string_view key) {
   return plot::Domain{(*values)[0], (*values)[1]};
 }
 
+// A case name is a file name in the definition's folder (NAME.toml beside it): a name that
+// could reach another folder ("../x", "/etc/x", "sub/x") or the definition itself is an error at
+// `where` (`what` names the key in the message).
+void check_case_name(const std::string& name,
+                     const SourceLocation& where,
+                     const std::string& what) {
+  const bool ok =
+      !name.empty() && name.size() <= 100 && name.front() != '.' &&
+      std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!ok)
+    report_input_error(where, fmt::format("{}: must name a case file in this folder (NAME.toml; "
+                                          "NAME of 1 to 100 letters, digits, '_', '-', '.', not "
+                                          "starting with '.'), got \"{}\"",
+                                          what, name));
+  if (name == std::filesystem::path(where.file).stem().string())
+    report_input_error(
+        where, fmt::format("{}: \"{}\" is this report definition, not a case file", what, name));
+}
+
 // The case and variant keys of `r` (case required unless `optional_case`).
 std::optional<CaseRef> read_case_ref(TableReader& r, bool optional_case = false) {
   if (!r.has("case")) {
@@ -105,6 +132,7 @@ std::optional<CaseRef> read_case_ref(TableReader& r, bool optional_case = false)
   CaseRef ref;
   ref.name = r.string("case");
   ref.where = location_of(r.file(), *r.node("case"));
+  check_case_name(ref.name, ref.where, r.where() + ".case");
   if (const toml::node* sweep = r.node("sweep"))
     ref.variant.sweep = read_range(*sweep, r.file(), r.where() + ".sweep", false);
   ref.variant.point_mass_disks = r.optional_bool("point_mass_disks").value_or(false);
@@ -234,8 +262,11 @@ void check_id(TableReader& r, const std::string& id) {
   const bool ok = !id.empty() && id.size() <= 64 && std::all_of(id.begin(), id.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
   });
-  if (!ok)
-    r.fail("id", "must be 1 to 64 letters, digits, '-' or '_' (it names the figure's files)");
+  if (!ok && !r.has("id"))  // the default id, made of the number's letters and digits
+    r.fail("number", fmt::format("makes a default id of more than 64 characters ('{}'); give an "
+                                 "id",
+                                 id));
+  if (!ok) r.fail("id", "must be 1 to 64 letters, digits, '-' or '_' (it names anchors and files)");
 }
 
 FigureSpec read_figure(const toml::table& table,
@@ -316,6 +347,8 @@ FigureSpec read_figure(const toml::table& table,
         ShapeSpec shape;
         shape.source = *read_case_ref(s);
         shape.mode = small_integer(s, "mode", 1, 100, 0);
+        if (shape.mode > 0 && s.has("speed"))
+          s.fail("speed", "give mode = n (a critical speed's shape) or speed = rpm, not both");
         if (shape.mode == 0) {
           shape.speed_rpm = s.optional_number("speed").value_or(0.0);
           if (shape.speed_rpm <= 0.0)
@@ -356,10 +389,13 @@ FigureSpec read_figure(const toml::table& table,
         const toml::array* array = cases ? cases->as_array() : nullptr;
         if (!array || array->empty()) s.fail("cases", "is required: an array of case names");
         for (const toml::node& n : *array) {
-          if (!n.is_string()) report_input_error(location_of(file, n), "cases: must be strings");
+          if (!n.is_string())
+            report_input_error(location_of(file, n),
+                               fmt::format("{}.cases: must be case names (strings)", s.where()));
           CaseRef ref;
           ref.name = **n.as_string();
           ref.where = location_of(file, n);
+          check_case_name(ref.name, ref.where, s.where() + ".cases");
           ref.variant.point_mass_disks = point_mass;
           series.cases.push_back(std::move(ref));
         }
@@ -382,13 +418,47 @@ FigureSpec read_figure(const toml::table& table,
   return f;
 }
 
+// Whether a replacement field of the fmt format `format` holds a number of three or more digits:
+// fmt pads to any width or precision it is given, and "{:999999999}" would be a gigabyte of
+// spaces in every cell.
+bool has_long_number_in_field(std::string_view format) {
+  bool in_field = false;
+  std::size_t digits = 0;
+  for (std::size_t i = 0; i < format.size(); ++i) {
+    const char c = format[i];
+    if (!in_field) {
+      if (c == '{' && i + 1 < format.size() && format[i + 1] == '{')
+        ++i;  // "{{", a literal brace
+      else if (c == '{')
+        in_field = true;
+      continue;
+    }
+    if (c == '}') {
+      in_field = false;
+      digits = 0;
+      continue;
+    }
+    digits = std::isdigit(static_cast<unsigned char>(c)) ? digits + 1 : 0;
+    if (digits > 2) return true;
+  }
+  return false;
+}
+
 // One cell of a table row: text, a number, a computed value or a difference of two columns.
 CellSpec read_cell(const toml::node& node,
                    const std::string& file,
                    const std::string& where,
                    std::size_t columns) {
   if (node.is_string()) return std::string(**node.as_string());
-  if (node.is_number()) return node.value<double>().value_or(0.0);
+  if (node.is_number()) {
+    const double value = node.value<double>().value_or(0.0);
+    if (!std::isfinite(value) || std::abs(value) > 1e18)
+      report_input_error(location_of(file, node),
+                         fmt::format("{}: a number must be finite and of sensible size (|value| <= "
+                                     "1e18), got {}",
+                                     where, value));
+    return value;
+  }
   if (!node.is_table())
     report_input_error(location_of(file, node),
                        fmt::format("{}: a cell is a string, a number or an inline table", where));
@@ -396,8 +466,10 @@ CellSpec read_cell(const toml::node& node,
   if (t.contains("diff")) {
     TableReader r(t, where, file, {"diff"});
     const auto ab = r.optional_numbers("diff");
-    if (!ab || ab->size() != 2 || (*ab)[0] < 1 || (*ab)[1] < 1 || (*ab)[0] > columns ||
-        (*ab)[1] > columns)
+    const auto column = [&](double c) {
+      return c >= 1 && c <= static_cast<double>(columns) && c == std::floor(c);
+    };
+    if (!ab || ab->size() != 2 || !column((*ab)[0]) || !column((*ab)[1]))
       r.fail("diff", fmt::format("must be [a, b], two column numbers from 1 to {}", columns));
     return Difference{static_cast<std::size_t>((*ab)[0]) - 1,
                       static_cast<std::size_t>((*ab)[1]) - 1};
@@ -455,13 +527,21 @@ TableSpec read_table(const toml::table& table,
   if (r.has("formats")) {
     t.formats = strings("formats");
     if (t.formats.size() != t.columns.size()) r.fail("formats", "must have one entry per column");
-    for (const std::string& format : t.formats) {
+    const toml::array& nodes = *r.node("formats")->as_array();
+    for (std::size_t i = 0; i < t.formats.size(); ++i) {
+      const std::string& format = t.formats[i];
       if (format.empty()) continue;
+      const auto bad = [&](const std::string& why) {
+        report_input_error(location_of(file, *nodes.get(i)),
+                           fmt::format("{}.formats[{}]: \"{}\" is not a number format ({}); e.g. "
+                                       "\"{{:.0f}}\"",
+                                       where, i + 1, format, why));
+      };
+      if (has_long_number_in_field(format)) bad("a width or precision above 99");
       try {
         (void)fmt::format(fmt::runtime(format), 1.0);
       } catch (const fmt::format_error& e) {
-        r.fail("formats", fmt::format("\"{}\" is not a number format ({}); e.g. \"{{:.0f}}\"",
-                                      format, e.what()));
+        bad(e.what());
       }
     }
   } else {
@@ -489,6 +569,170 @@ TableSpec read_table(const toml::table& table,
 
 std::uint32_t line_of(const toml::table& t) { return t.source().begin.line; }
 
+// The ids of one report: every section, figure and table id is an anchor of the one document (a
+// figure's also names its files), so each is used once, and none is one of the report's own
+// sections.
+class IdRegistry {
+ public:
+  explicit IdRegistry(const ReportDefinition& d) {
+    if (!d.introduction.empty()) reserved_.emplace_back("introduction", "introduction section");
+    if (!d.methods) return;
+    reserved_.emplace_back("methods", "methods section");
+    reserved_.emplace_back("conventions", "conventions section");
+    reserved_.emplace_back("versions", "versions section");
+    reserved_.emplace_back("input-files", "table of input files");
+  }
+
+  // `id` of a `what` ("figure", "table", "section") whose table is `table` in `file`: the error
+  // is at its id key, or at the table when the id is a default one.
+  void claim(const std::string& id,
+             std::string_view what,
+             const toml::table& table,
+             const std::string& file) {
+    const toml::node* key = table.get("id");
+    const SourceLocation where =
+        location_of(file, key ? *key : static_cast<const toml::node&>(table));
+    const std::string hint = key ? "" : fmt::format("; give this {} an id", what);
+    for (const auto& [reserved, owner] : reserved_)
+      if (id == reserved)
+        report_input_error(where, fmt::format("{} id '{}' is taken by the report's own {}{}", what,
+                                              id, owner, hint));
+    const auto [it, fresh] = first_use_.emplace(id, where.line);
+    if (!fresh)
+      report_input_error(where,
+                         fmt::format("{} id '{}'{} is already used at line {} (each id "
+                                     "is one anchor of the report){}",
+                                     what, id, key ? "" : " (its default id)", it->second, hint));
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> reserved_;  // id, what has it
+  std::map<std::string, std::uint32_t> first_use_;
+};
+
+void check_node(const Case& c, std::size_t node, const SourceLocation& where) {
+  const std::size_t nodes = c.one_mass ? 2 : c.rotor.node_count();
+  if (node >= nodes)
+    report_input_error(where,
+                       fmt::format("case '{}' has nodes 1 to {}, not {}", c.name, nodes, node + 1));
+}
+
+// The case `ref` names, varied as it asks (loaded through `ev`). A one-mass case (no shaft, no
+// bearing list) can only be varied by its sweep, and only a one-mass case by model = "one-mass".
+const Case& referenced_case(Evaluator& ev, const CaseRef& ref) {
+  const Case& base = ev.base_case(ref.name, ref.where);
+  const CaseVariant& v = ref.variant;
+  if (!base.one_mass && v.model == Formulation::kOneMass)
+    report_input_error(ref.where, fmt::format("case '{}' has no [one_mass] model; model = "
+                                              "\"one-mass\" needs a one-mass case file",
+                                              ref.name));
+  if (base.one_mass) {
+    const char* key = v.model && *v.model != Formulation::kOneMass ? "model"
+                      : v.point_mass_disks                         ? "point_mass_disks"
+                      : v.elements_per_section > 0                 ? "elements_per_section"
+                      : v.support_stiffness                        ? "support_stiffness"
+                                                                   : nullptr;
+    if (key)
+      report_input_error(ref.where,
+                         fmt::format("case '{}' is a one-mass model: {} does not apply to it (it "
+                                     "has no shaft, disks or bearing list)",
+                                     ref.name, key));
+  }
+  return ev.variant_case(ref.name, ref.variant, ref.where);
+}
+
+// A case whose critical speeds are asked for: not a one-mass model (Evaluator::critical_speeds).
+void check_has_shaft(Evaluator& ev, const CaseRef& ref) {
+  if (referenced_case(ev, ref).one_mass)
+    report_input_error(ref.where,
+                       fmt::format("case '{}' is a one-mass model: it has no shaft whose "
+                                   "critical speeds could be searched",
+                                   ref.name));
+}
+
+// A figure of `kind` that draws the shaft of the case `ref` names.
+const Case& shaft_case(Evaluator& ev, const CaseRef& ref, std::string_view kind) {
+  const Case& c = referenced_case(ev, ref);
+  if (c.one_mass)
+    report_input_error(
+        ref.where,
+        fmt::format("case '{}' is a one-mass model: a {} figure needs a shaft", ref.name, kind));
+  return c;
+}
+
+void check_figure(const FigureSpec& f, Evaluator& ev) {
+  switch (f.kind) {
+    case FigureKind::kSchematic:
+      shaft_case(ev, *f.source, "schematic");
+      break;
+    case FigureKind::kCampbell:
+      shaft_case(ev, *f.source, "campbell");
+      break;
+    case FigureKind::kResponse:
+      for (const CurveSpec& curve : f.curves) {
+        const Case& c = referenced_case(ev, curve.source);
+        check_node(c, curve.node, curve.source.where);
+        if (c.sweep_rpm.empty())
+          report_input_error(
+              curve.source.where,
+              fmt::format("case '{}' has no [sweep]; give the curve a sweep", c.name));
+      }
+      break;
+    case FigureKind::kOrbits: {
+      const Case& c = shaft_case(ev, *f.source, "orbits");
+      for (std::size_t n : f.nodes) check_node(c, n, f.source->where);
+      break;
+    }
+    case FigureKind::kModeShapes: {
+      const Case& first = shaft_case(ev, f.shapes.front().source, "mode_shapes");
+      for (const ShapeSpec& shape : f.shapes) {
+        const Case& c = shaft_case(ev, shape.source, "mode_shapes");
+        if (c.rotor.node_positions() != first.rotor.node_positions())
+          report_input_error(shape.source.where,
+                             "the shapes of one figure must be of rotors with the same geometry "
+                             "(they share one outline); make a figure per rotor");
+      }
+      break;
+    }
+    case FigureKind::kCriticalSpeedMap:
+      shaft_case(ev, *f.source, "critical_speed_map");
+      break;
+    case FigureKind::kParameter:
+      for (const ParameterSeries& series : f.series)
+        for (const CaseRef& ref : series.cases) check_has_shaft(ev, ref);
+      break;
+    case FigureKind::kBearingCoefficients: {
+      const Case& c = referenced_case(ev, *f.source);
+      if (f.bearing >= c.rotor.bearings.size())
+        report_input_error(
+            f.where, fmt::format("case '{}' has {} bearings", c.name, c.rotor.bearings.size()));
+      break;
+    }
+  }
+}
+
+void check_table(const TableSpec& t, Evaluator& ev) {
+  for (const std::vector<CellSpec>& row : t.rows)
+    for (const CellSpec& cell : row) {
+      const Probe* p = std::get_if<Probe>(&cell);
+      if (!p) continue;
+      switch (p->quantity) {
+        case Probe::Quantity::kCriticalSpeed:
+          check_has_shaft(ev, p->source);
+          break;
+        case Probe::Quantity::kPeakSpeed:
+          check_node(referenced_case(ev, p->source), p->node, p->source.where);
+          break;
+        case Probe::Quantity::kMajorAt: {
+          CaseVariant v = p->source.variant;  // as the table computes it: a one-speed sweep
+          v.sweep = SweepSpec{p->speed_rpm, p->speed_rpm, 1, false};
+          check_node(ev.variant_case(p->source.name, v, p->source.where), p->node, p->source.where);
+          break;
+        }
+      }
+    }
+}
+
 }  // namespace
 
 ReportDefinition load_report_definition(const std::string& path) {
@@ -505,48 +749,51 @@ ReportDefinition load_report_definition(const std::string& path) {
         fmt::format("unknown table or key '{}'{}", key.str(),
                     suggestion.empty() ? "" : fmt::format("; did you mean '{}'?", suggestion)));
   }
-  const toml::node* report = root.get("report");
-  if (!report || !report->is_table())
-    report_input_error({path, 1, 1}, "a report definition needs a [report] table");
-  TableReader r(*report->as_table(), "report", path,
-                {"name", "title", "subtitle", "introduction", "methods"});
+  const toml::table* report = optional_table(root, "report", path);
+  if (!report)
+    report_input_error({path, 1, 1},
+                       "a report definition needs a [report] table (name, title; "
+                       "docs/report-definition.md)");
+  TableReader r(*report, "report", path, {"name", "title", "subtitle", "introduction", "methods"});
   d.name = r.string("name");
   const bool name_ok =
       !d.name.empty() && d.name.size() <= 100 && d.name.front() != '.' &&
       std::all_of(d.name.begin(), d.name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
       });
-  if (!name_ok) r.fail("name", "must be letters, digits, '_', '-', '.', not starting with '.'");
+  if (!name_ok)
+    r.fail("name", "must be 1 to 100 letters, digits, '_', '-', '.', not starting with '.'");
   d.title = r.string("title");
   d.subtitle = optional_text(r, "subtitle");
   d.introduction = optional_text(r, "introduction");
   d.methods = r.optional_bool("methods").value_or(true);
 
-  TableReader root_reader(root, "", path, {"report", "section"});
-  std::size_t figure_index = 0, table_index = 0;
-  std::vector<std::string> ids;
-  for (const toml::table* st : table_array(root_reader, "section")) {
+  IdRegistry ids(d);
+  std::size_t figure_index = 0, table_index = 0;  // in the whole report: default ids
+  for (const toml::table* st : rotor::table_array(root, "section", path)) {
     const std::string where = fmt::format("section[{}]", d.sections.size() + 1);
     TableReader s(*st, where, path, {"id", "title", "text", "figure", "table"});
     SectionSpec section;
     section.title = s.string("title");
     section.id = s.optional_string("id").value_or(fmt::format("section-{}", d.sections.size() + 1));
     check_id(s, section.id);
+    ids.claim(section.id, "section", *st, path);
     section.text = optional_text(s, "text");
     std::vector<std::pair<std::uint32_t, std::variant<FigureSpec, TableSpec>>> items;
+    std::size_t in_section = 0;
     for (const toml::table* ft : table_array(s, "figure")) {
-      FigureSpec f = read_figure(*ft, path, fmt::format("{}.figure[{}]", where, figure_index + 1),
-                                 figure_index);
+      FigureSpec f =
+          read_figure(*ft, path, fmt::format("{}.figure[{}]", where, ++in_section), figure_index);
       ++figure_index;
-      if (std::find(ids.begin(), ids.end(), f.id) != ids.end())
-        report_input_error(f.where, fmt::format("figure id '{}' is used twice", f.id));
-      ids.push_back(f.id);
+      ids.claim(f.id, "figure", *ft, path);
       items.emplace_back(line_of(*ft), std::move(f));
     }
+    in_section = 0;
     for (const toml::table* tt : table_array(s, "table")) {
       TableSpec t =
-          read_table(*tt, path, fmt::format("{}.table[{}]", where, table_index + 1), table_index);
+          read_table(*tt, path, fmt::format("{}.table[{}]", where, ++in_section), table_index);
       ++table_index;
+      ids.claim(t.id, "table", *tt, path);
       items.emplace_back(line_of(*tt), std::move(t));
     }
     // Figures and tables in file order, so an author can interleave them.
@@ -556,6 +803,17 @@ ReportDefinition load_report_definition(const std::string& path) {
     d.sections.push_back(std::move(section));
   }
   return d;
+}
+
+void check_case_references(const ReportDefinition& definition, Evaluator& evaluator) {
+  for (const SectionSpec& section : definition.sections)
+    for (const auto& item : section.items) {
+      if (const FigureSpec* f = std::get_if<FigureSpec>(&item)) {
+        if (f->pending.empty()) check_figure(*f, evaluator);  // a pending figure is not drawn
+      } else {
+        check_table(std::get<TableSpec>(item), evaluator);
+      }
+    }
 }
 
 }  // namespace rotor::report

@@ -146,7 +146,17 @@ struct ReportDefinition {
   std::string content_hash;
 };
 
-// Loads and checks `path`. Throws InputError (file:line:column) on any bad input.
+// Loads and checks `path`. Throws InputError (file:line:column) on any bad input. Case files are
+// not opened: names are only checked to be names of files in the definition's folder.
 ReportDefinition load_report_definition(const std::string& path);
+
+// Checks, without computing anything, what `definition` asks of the cases it names: every case
+// file exists and is valid (else its own InputError, at its own file:line:column), the nodes and
+// bearings named are the case's, and a one-mass case is neither drawn as a shaft nor varied as
+// one (nor a shaft case given model = "one-mass"); pending figures are skipped. The cases are
+// loaded through `evaluator` (whose folder is the definition's), once each, as the report then
+// uses them. Throws InputError at the reference; where build_definition_report checks the same
+// fault the message is the same, so this can run first to fail before any solve.
+void check_case_references(const ReportDefinition& definition, Evaluator& evaluator);
 
 }  // namespace rotor::report

@@ -73,10 +73,12 @@ std::string_view to_string(CriticalSpeedStatus status) {
   return "unknown";
 }
 
-CriticalSpeedSolver::CriticalSpeedSolver(const Rotor& rotor, const CriticalSpeedOptions& options)
+CriticalSpeedSolver::CriticalSpeedSolver(const Rotor& rotor,
+                                         const CriticalSpeedOptions& options,
+                                         Discretization discretization)
     : rotor_(&rotor),
       options_(options),
-      mesh_(build_mesh(rotor)),
+      mesh_(build_mesh(rotor, discretization)),
       reduced_(2 * mesh_.mesh_node_count(), 0),
       matrix_(1, kPlanarHalfBandwidth) {
   for (const Bearing& b : rotor.bearings)

@@ -11,9 +11,25 @@
 namespace rotor {
 namespace {
 
-// How many times a shape is retried with every section's elements doubled when it meets an
-// element pole (one doubling moves every element off its pole; see header).
+// How many times a shape is retried on a finer mesh when it meets an element pole: first on
+// every section's elements doubled, then quadrupled, ... (one doubling moves every element off
+// its pole; see header).
 constexpr int kMaxRefinements = 3;
+
+// The mesh of refinement `refinement` (0 = one exact element per section) of `rotor`, as a rotor
+// (kept alive in `storage`) and its discretization.
+const Rotor& refined(const Rotor& rotor,
+                     int refinement,
+                     Rotor* storage,
+                     Discretization* discretization) {
+  if (refinement == 0) {
+    *discretization = Discretization::kSections;
+    return rotor;
+  }
+  *discretization = Discretization::kElements;
+  *storage = subdivided(rotor, 1 << refinement);
+  return *storage;
+}
 
 // Two critical speeds this close (relative) are one multiple critical speed.
 constexpr double kMultipleRootTolerance = 1e-9;
@@ -68,13 +84,15 @@ bool sample_deflected_shape(const Mesh& mesh,
                               dofs[dof_index(m + 1, Dof::kU)], dofs[dof_index(m + 1, Dof::kTheta)]);
     const Eigen::Vector4cd qy(dofs[dof_index(m, Dof::kV)], dofs[dof_index(m, Dof::kPsi)],
                               dofs[dof_index(m + 1, Dof::kV)], dofs[dof_index(m + 1, Dof::kPsi)]);
-    for (int i = k == 0 ? 0 : 1; i <= intervals; ++i) {
-      const double t = static_cast<double>(i) / intervals;
+    // A whole-section element is sampled as densely as its `parts` subdivisions would be.
+    const int points = intervals * e.parts;
+    for (int i = k == 0 ? 0 : 1; i <= points; ++i) {
+      const double t = static_cast<double>(i) / points;
       const Eigen::Vector4cd w = element.weights(t).cast<std::complex<double>>();
       // The element ends are the nodes themselves, exactly.
-      out.z.push_back(i == intervals ? mesh.node_positions[m + 1] : e.z_left + t * e.length);
-      out.x.push_back(i == 0 ? qx(0) : i == intervals ? qx(2) : w.transpose() * qx);
-      out.y.push_back(i == 0 ? qy(0) : i == intervals ? qy(2) : w.transpose() * qy);
+      out.z.push_back(i == points ? mesh.node_positions[m + 1] : e.z_left + t * e.length);
+      out.x.push_back(i == 0 ? qx(0) : i == points ? qx(2) : w.transpose() * qx);
+      out.y.push_back(i == 0 ? qy(0) : i == points ? qy(2) : w.transpose() * qy);
     }
   }
   *shape = std::move(out);
@@ -92,15 +110,17 @@ std::vector<DeflectedShape> critical_speed_shapes(const Rotor& rotor,
     if (!(std::abs(speed - cluster_speed) <= kMultipleRootTolerance * speed)) cluster.clear();
     cluster_speed = speed;
     DeflectedShape shape;
-    for (int refinement = 0, factor = 1; refinement <= kMaxRefinements; ++refinement, factor *= 2) {
-      const Rotor model = factor == 1 ? rotor : subdivided(rotor, factor);
-      CriticalSpeedSolver solver(model, options);
+    for (int refinement = 0; refinement <= kMaxRefinements; ++refinement) {
+      Rotor storage;
+      Discretization discretization;
+      const Rotor& model = refined(rotor, refinement, &storage, &discretization);
+      CriticalSpeedSolver solver(model, options, discretization);
       // Earlier cluster vectors live on the unrefined mesh; on a refined one, project nothing.
       const std::vector<double> planar =
-          solver.null_vector(speed, factor == 1 ? cluster : std::vector<std::vector<double>>{});
+          solver.null_vector(speed, refinement == 0 ? cluster : std::vector<std::vector<double>>{});
       if (sample_deflected_shape(solver.mesh(), forward_whirl_dofs(planar), speed,
-                                 kShapeIntervalsPerElement / factor, &shape)) {
-        if (factor == 1) cluster.push_back(planar);
+                                 std::max(1, kShapeIntervalsPerElement >> refinement), &shape)) {
+        if (refinement == 0) cluster.push_back(planar);
         break;
       }
     }
@@ -113,14 +133,16 @@ std::vector<DeflectedShape> critical_speed_shapes(const Rotor& rotor,
 ResponseShape response_shape(const Rotor& rotor, double spin_speed) {
   ResponseShape result;
   result.spin_speed = spin_speed;
-  for (int refinement = 0, factor = 1; refinement <= kMaxRefinements; ++refinement, factor *= 2) {
-    const Rotor model = factor == 1 ? rotor : subdivided(rotor, factor);
-    UnbalanceResponseSolver solver(model);
+  for (int refinement = 0; refinement <= kMaxRefinements; ++refinement) {
+    Rotor storage;
+    Discretization discretization;
+    const Rotor& model = refined(rotor, refinement, &storage, &discretization);
+    UnbalanceResponseSolver solver(model, discretization);
     const PointSolution solution = solver.solve(spin_speed);
     result.status = solution.status;
     if (solution.status == SolveStatus::kSingular) return result;
     if (sample_deflected_shape(solver.assembler().mesh(), solution.dofs, spin_speed,
-                               std::max(1, kShapeIntervalsPerElement / factor), &result.shape))
+                               std::max(1, kShapeIntervalsPerElement >> refinement), &result.shape))
       return result;
   }
   return result;

@@ -1,6 +1,7 @@
 #include "rotor/analysis/response_peaks.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -18,11 +19,42 @@ std::vector<ResponsePeak> response_peaks(UnbalanceResponseSolver& solver,
                                          const UnbalanceResponse& response,
                                          std::size_t node,
                                          double relative_tolerance) {
-  const NodeDisplacementFunction displacement =
-      [&solver](double spin_speed, std::size_t n, std::complex<double>* x,
-                std::complex<double>* y) { return solver.node_displacement(spin_speed, n, x, y); };
-  return response_peaks(displacement, is_conservative(solver.assembler().rotor()), response, node,
-                        relative_tolerance);
+  return response_peaks(solver, response, std::vector<std::size_t>{node}, relative_tolerance);
+}
+
+std::vector<ResponsePeak> response_peaks(UnbalanceResponseSolver& solver,
+                                         const UnbalanceResponse& response,
+                                         const std::vector<std::size_t>& nodes,
+                                         double relative_tolerance) {
+  const bool conservative = is_conservative(solver.assembler().rotor());
+  const std::vector<double> largest_major = largest_major_per_speed(response);
+  // Nodes are independent: they run on all cores, each thread with its own solver on the shared
+  // assembler, and are gathered in the order asked (the same result on any number of threads).
+  std::vector<std::vector<ResponsePeak>> per_node(nodes.size());
+  const long count = static_cast<long>(nodes.size());
+#pragma omp parallel if (count > 1)
+  {
+    UnbalanceResponseSolver local(solver.shared_assembler());
+    const NodeDisplacementFunction displacement =
+        [&local](double spin_speed, std::size_t n, std::complex<double>* x,
+                 std::complex<double>* y) { return local.node_displacement(spin_speed, n, x, y); };
+#pragma omp for schedule(dynamic, 1)
+    for (long i = 0; i < count; ++i)
+      per_node[i] = response_peaks(displacement, conservative, response, largest_major, nodes[i],
+                                   relative_tolerance);
+  }
+  std::vector<ResponsePeak> peaks;
+  for (const std::vector<ResponsePeak>& found : per_node)
+    peaks.insert(peaks.end(), found.begin(), found.end());
+  return peaks;
+}
+
+std::vector<double> largest_major_per_speed(const UnbalanceResponse& response) {
+  std::vector<double> largest(response.spin_speeds.size(), 0.0);
+  for (std::size_t k = 0; k < largest.size(); ++k)
+    for (std::size_t m = 0; m < response.node_count; ++m)
+      largest[k] = std::max(largest[k], major_or_infinity(response, k, m));
+  return largest;
 }
 
 std::vector<ResponsePeak> response_peaks(const NodeDisplacementFunction& displacement,
@@ -30,6 +62,17 @@ std::vector<ResponsePeak> response_peaks(const NodeDisplacementFunction& displac
                                          const UnbalanceResponse& response,
                                          std::size_t node,
                                          double relative_tolerance) {
+  return response_peaks(displacement, conservative, response, largest_major_per_speed(response),
+                        node, relative_tolerance);
+}
+
+std::vector<ResponsePeak> response_peaks(const NodeDisplacementFunction& displacement,
+                                         bool conservative,
+                                         const UnbalanceResponse& response,
+                                         const std::vector<double>& rotor_max,
+                                         std::size_t node,
+                                         double relative_tolerance) {
+  assert(rotor_max.size() == response.spin_speeds.size());
   std::vector<ResponsePeak> peaks;
   const std::size_t n = response.spin_speeds.size();
   auto major_at = [&](double spin_speed, bool* singular) {
@@ -38,14 +81,10 @@ std::vector<ResponsePeak> response_peaks(const NodeDisplacementFunction& displac
     *singular = status == SolveStatus::kSingular;
     return *singular ? std::numeric_limits<double>::infinity() : whirl_orbit(x, y).major;
   };
-  // The largest major semi-axis over the whole rotor at each speed: a node whose response is
-  // below kNoiseFloor of it (a node of the excited mode, or a point that the unbalance pattern
-  // leaves still by symmetry) holds only rounding noise, whose wiggles are not peaks.
+  // rotor_max: the largest major semi-axis over the whole rotor at each speed. A node whose
+  // response is below kNoiseFloor of it (a node of the excited mode, or a point that the unbalance
+  // pattern leaves still by symmetry) holds only rounding noise, whose wiggles are not peaks.
   constexpr double kNoiseFloor = 1e-8;
-  std::vector<double> rotor_max(n, 0.0);
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t m = 0; m < response.node_count; ++m)
-      rotor_max[k] = std::max(rotor_max[k], major_or_infinity(response, k, m));
   for (std::size_t k = 1; k + 1 < n; ++k) {
     const double left = major_or_infinity(response, k - 1, node);
     const double here = major_or_infinity(response, k, node);

@@ -8,17 +8,19 @@ namespace rotor {
 
 std::size_t Mesh::dof_count() const { return kDofsPerNode * mesh_node_count(); }
 
-Mesh build_mesh(const Rotor& rotor) {
+Mesh build_mesh(const Rotor& rotor, Discretization discretization) {
   assert(validate(rotor).empty());
   Mesh mesh;
   mesh.node_positions.push_back(0.0);
   mesh.mesh_node_of_user.push_back(0);
   for (std::size_t s = 0; s < rotor.sections.size(); ++s) {
     const Section& section = rotor.sections[s];
-    const double length = section.length / section.elements;
+    const int elements = discretization == Discretization::kSections ? 1 : section.elements;
+    const double length = section.length / elements;
     const double z0 = mesh.node_positions.back();
-    for (int e = 0; e < section.elements; ++e) {
+    for (int e = 0; e < elements; ++e) {
       Element element;
+      element.parts = section.elements / elements;
       element.section = s;
       element.left_node = mesh.node_positions.size() - 1;
       element.length = length;
@@ -27,8 +29,8 @@ Mesh build_mesh(const Rotor& rotor) {
       element.z_left = z0 + e * length;
       mesh.elements.push_back(element);
       // The section's right end is placed exactly, not by accumulating sub-lengths.
-      mesh.node_positions.push_back(e + 1 == section.elements ? z0 + section.length
-                                                              : z0 + (e + 1) * length);
+      mesh.node_positions.push_back(e + 1 == elements ? z0 + section.length
+                                                      : z0 + (e + 1) * length);
     }
     mesh.mesh_node_of_user.push_back(mesh.node_positions.size() - 1);
   }

@@ -1,66 +1,46 @@
 #include "rotor/numerics/dynamic_stiffness.hpp"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "rotor/conventions.hpp"
 #include "rotor/numerics/element_stiffness.hpp"
+#include "rotor/numerics/transfer_matrix.hpp"
 
 namespace rotor {
+namespace {
 
-DynamicStiffnessAssembler::DynamicStiffnessAssembler(const Rotor& rotor)
-    : rotor_(&rotor), mesh_(build_mesh(rotor)) {
-  for (const Bearing& b : rotor.bearings) {
-    if (!b.rigid) continue;
-    const std::size_t m = mesh_.mesh_node_of_user[b.node];
-    constrained_.push_back(dof_index(m, Dof::kU));
-    constrained_.push_back(dof_index(m, Dof::kV));
-  }
-  std::sort(constrained_.begin(), constrained_.end());
-  constrained_.erase(std::unique(constrained_.begin(), constrained_.end()), constrained_.end());
-}
+constexpr Dof kXPlane[2] = {Dof::kU, Dof::kTheta};
+constexpr Dof kYPlane[2] = {Dof::kV, Dof::kPsi};
 
-BandMatrix DynamicStiffnessAssembler::make_matrix() const {
-  return BandMatrix(dof_count(), kHalfBandwidth, kHalfBandwidth);
-}
-
-void DynamicStiffnessAssembler::assemble(double spin_speed,
-                                         double whirl_frequency,
-                                         BandMatrix& z) const {
-  assert(z.size() == dof_count());
-  z.set_zero();
-  // Shaft: the same 4x4 exact matrix in the x-z plane (u, theta) and the y-z plane (v, psi).
-  constexpr Dof kXPlane[2] = {Dof::kU, Dof::kTheta};
-  constexpr Dof kYPlane[2] = {Dof::kV, Dof::kPsi};
-  // The elements of a subdivided section share (L, EI, rho A), hence their matrix: it is
-  // computed once per run of equal consecutive elements (the transcendental functions are most
-  // of the assembly's cost).
-  Eigen::Matrix4d k;
-  const Element* computed_for = nullptr;
-  for (const Element& e : mesh_.elements) {
-    if (!computed_for || e.length != computed_for->length ||
-        e.bending_stiffness != computed_for->bending_stiffness ||
-        e.mass_per_length != computed_for->mass_per_length) {
-      k = exact_element_stiffness(e.length, e.bending_stiffness, e.mass_per_length,
-                                  whirl_frequency);
-      computed_for = &e;
+// Adds a one-plane 4x4 shaft matrix `k` between nodes `left` and `left + 1` of `z`, in the x-z
+// plane (u, theta) and the y-z plane (v, psi) alike.
+void add_shaft_matrix(const Eigen::Matrix4d& k, std::size_t left, BandMatrix& z) {
+  std::size_t xs[4], ys[4];
+  for (int end = 0; end < 2; ++end)
+    for (int d = 0; d < 2; ++d) {
+      xs[2 * end + d] = dof_index(left + end, kXPlane[d]);
+      ys[2 * end + d] = dof_index(left + end, kYPlane[d]);
     }
-    std::size_t xs[4], ys[4];
-    for (int end = 0; end < 2; ++end)
-      for (int d = 0; d < 2; ++d) {
-        xs[2 * end + d] = dof_index(e.left_node + end, kXPlane[d]);
-        ys[2 * end + d] = dof_index(e.left_node + end, kYPlane[d]);
-      }
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        z.add(xs[i], xs[j], k(i, j));
-        z.add(ys[i], ys[j], k(i, j));
-      }
-  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      z.add(xs[i], xs[j], k(i, j));
+      z.add(ys[i], ys[j], k(i, j));
+    }
+}
+
+// Disks, bearings and rigid supports of `rotor` added to `z`, user node n being system node
+// node_of_user[n] (thesis recommendation 1: point effects go straight onto their node's DOFs).
+void add_point_effects(const Rotor& rotor,
+                       const std::vector<std::size_t>& node_of_user,
+                       double spin_speed,
+                       double whirl_frequency,
+                       BandMatrix& z) {
   const double w2 = whirl_frequency * whirl_frequency;
-  for (const Disk& d : rotor_->disks) {
-    const std::size_t m = mesh_.mesh_node_of_user[d.node];
+  for (const Disk& d : rotor.disks) {
+    const std::size_t m = node_of_user[d.node];
     z.add(dof_index(m, Dof::kU), dof_index(m, Dof::kU), -d.mass * w2);
     z.add(dof_index(m, Dof::kV), dof_index(m, Dof::kV), -d.mass * w2);
     if (!d.rotary_inertia) continue;
@@ -72,28 +52,190 @@ void DynamicStiffnessAssembler::assemble(double spin_speed,
     z.add(t, p, g);  // see disk.hpp for the derivation and sign
     z.add(p, t, -g);
   }
-  for (const Bearing& b : rotor_->bearings) {
+  for (const Bearing& b : rotor.bearings) {
+    const std::size_t m = node_of_user[b.node];
     if (b.rigid) continue;
-    const std::size_t m = mesh_.mesh_node_of_user[b.node];
     const std::size_t dofs[2] = {dof_index(m, Dof::kU), dof_index(m, Dof::kV)};
     const Eigen::Matrix2cd impedance = b.impedance(spin_speed, whirl_frequency);
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) z.add(dofs[i], dofs[j], impedance(i, j));
   }
-  for (std::size_t dof : constrained_) z.constrain(dof);
+  // Constraints last: they clear the rows and columns of what was added to them.
+  for (const Bearing& b : rotor.bearings)
+    if (b.rigid) {
+      z.constrain(dof_index(node_of_user[b.node], Dof::kU));
+      z.constrain(dof_index(node_of_user[b.node], Dof::kV));
+    }
 }
 
-void DynamicStiffnessAssembler::unbalance_forces(double spin_speed,
-                                                 std::vector<std::complex<double>>& forces) const {
-  forces.assign(dof_count(), 0.0);
-  const double w2 = spin_speed * spin_speed;
-  for (const Unbalance& u : rotor_->unbalances) {
-    const std::size_t m = mesh_.mesh_node_of_user[u.node];
-    const std::complex<double> f = u.mass_eccentricity * w2 * std::polar(1.0, u.phase);
-    forces[dof_index(m, Dof::kU)] += f;                                    // U Omega^2 e^{i phi}
-    forces[dof_index(m, Dof::kV)] += std::complex<double>(0.0, -1.0) * f;  // lags 90 degrees
+// A run of consecutive sections first .. last solved as one element between system nodes
+// `node` and `node + 1`: one exact element when first == last, else the stiffness of the chain
+// from its transfer matrix (transfer_matrix.hpp).
+struct Span {
+  std::size_t first = 0, last = 0;
+  // Chains: (d0, dL) -> (M, Q) at the left end (transfer_matrix.hpp).
+  Eigen::Matrix<double, 2, 4> left_forces = Eigen::Matrix<double, 2, 4>::Zero();
+};
+
+}  // namespace
+
+// The condensed system of one speed (see solve_unbalance in the header).
+struct DynamicStiffnessAssembler::ChainWorkspace final : SolveWorkspace {
+  std::vector<Span> spans;
+  std::vector<std::size_t> system_node;      // user node -> node of the condensed system
+  std::vector<Eigen::Matrix4d> transfer;     // per section: chain transfer matrix up to its end
+  std::vector<std::complex<double>> forces;  // the condensed system's right-hand side
+  std::optional<BandMatrix> matrix;          // the condensed system, resized when it changes
+  std::optional<BandMatrix> full;            // the whole band, for the fallback
+};
+
+DynamicStiffnessAssembler::DynamicStiffnessAssembler(const Rotor& rotor,
+                                                     Discretization discretization,
+                                                     bool condense_chains)
+    : SystemAssembler(rotor, build_mesh(rotor, discretization)),
+      condense_chains_(condense_chains && discretization == Discretization::kSections) {
+  // A node must stay in the condensed system if anything acts on it or it ends the shaft.
+  carries_point_effect_.assign(rotor.node_count(), false);
+  carries_point_effect_.front() = carries_point_effect_.back() = true;
+  for (const Disk& d : rotor.disks) carries_point_effect_[d.node] = true;
+  for (const Bearing& b : rotor.bearings) carries_point_effect_[b.node] = true;
+  for (const Unbalance& u : rotor.unbalances) carries_point_effect_[u.node] = true;
+}
+
+void DynamicStiffnessAssembler::assemble(double spin_speed,
+                                         double whirl_frequency,
+                                         BandMatrix& z) const {
+  assert(z.size() == dof_count());
+  z.set_zero();
+  // The elements of a subdivided section share (L, EI, rho A), hence their matrix: it is
+  // computed once per run of equal consecutive elements (the transcendental functions are most
+  // of the assembly's cost).
+  Eigen::Matrix4d k;
+  const Element* computed_for = nullptr;
+  for (const Element& e : mesh().elements) {
+    if (!computed_for || e.length != computed_for->length ||
+        e.bending_stiffness != computed_for->bending_stiffness ||
+        e.mass_per_length != computed_for->mass_per_length) {
+      k = exact_element_stiffness(e.length, e.bending_stiffness, e.mass_per_length,
+                                  whirl_frequency);
+      computed_for = &e;
+    }
+    add_shaft_matrix(k, e.left_node, z);
   }
-  for (std::size_t dof : constrained_) forces[dof] = 0.0;
+  add_point_effects(rotor(), mesh().mesh_node_of_user, spin_speed, whirl_frequency, z);
+}
+
+std::unique_ptr<SolveWorkspace> DynamicStiffnessAssembler::make_workspace() const {
+  if (!condense_chains_) return SystemAssembler::make_workspace();
+  return std::make_unique<ChainWorkspace>();
+}
+
+SolveStatus DynamicStiffnessAssembler::solve_unbalance(double spin_speed,
+                                                       SolveWorkspace& workspace,
+                                                       std::vector<std::complex<double>>& dofs,
+                                                       double* rcond) const {
+  if (!condense_chains_)
+    return SystemAssembler::solve_unbalance(spin_speed, workspace, dofs, rcond);
+  ChainWorkspace& w = static_cast<ChainWorkspace&>(workspace);
+  const std::vector<Element>& sections = mesh().elements;  // one element per section
+  const std::size_t section_count = sections.size();
+  const double whirl_frequency = spin_speed;
+  // Spans: a section whose x exceeds kMaxTransferX is an exact element of its own; otherwise it
+  // joins the next ones while their x adds up to at most kMaxTransferX and no node between them
+  // carries a point effect.
+  w.spans.clear();
+  w.transfer.resize(section_count);
+  w.system_node.assign(section_count + 1, std::numeric_limits<std::size_t>::max());
+  w.system_node[0] = 0;
+  bool fallback = false;
+  for (std::size_t s = 0; s < section_count;) {
+    Span span;
+    span.first = span.last = s;
+    double x = frequency_parameter(sections[s].length, sections[s].bending_stiffness,
+                                   sections[s].mass_per_length, whirl_frequency);
+    if (x <= kMaxTransferX) {
+      while (span.last + 1 < section_count && !carries_point_effect_[span.last + 1]) {
+        const Element& next = sections[span.last + 1];
+        const double next_x = frequency_parameter(next.length, next.bending_stiffness,
+                                                  next.mass_per_length, whirl_frequency);
+        if (x + next_x > kMaxTransferX) break;
+        x += next_x;
+        ++span.last;
+      }
+    }
+    w.spans.push_back(span);
+    w.system_node[span.last + 1] = w.spans.size();
+    s = span.last + 1;
+  }
+  const std::size_t system_nodes = w.spans.size() + 1;
+  if (!w.matrix || w.matrix->size() != kDofsPerNode * system_nodes)
+    w.matrix.emplace(kDofsPerNode * system_nodes, kHalfBandwidth, kHalfBandwidth);
+  BandMatrix& z = *w.matrix;
+  z.set_zero();
+  for (std::size_t n = 0; n < w.spans.size(); ++n) {
+    Span& span = w.spans[n];
+    const Element& first = sections[span.first];
+    Eigen::Matrix4d k;
+    if (span.first == span.last) {
+      k = exact_element_stiffness(first.length, first.bending_stiffness, first.mass_per_length,
+                                  whirl_frequency);
+    } else {
+      Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+      for (std::size_t s = span.first; s <= span.last; ++s) {
+        const Element& e = sections[s];
+        t = field_transfer_matrix(e.length, e.bending_stiffness, e.mass_per_length,
+                                  whirl_frequency) *
+            t;
+        w.transfer[s] = t;
+      }
+      // Near a natural frequency of the chain clamped at both ends its stiffness is unbounded;
+      // the rare speed where that happens is solved on the whole band instead.
+      if (!chain_stiffness(t, &k, &span.left_forces)) {
+        fallback = true;
+        break;
+      }
+    }
+    add_shaft_matrix(k, n, z);
+  }
+  if (fallback) {
+    if (!w.full) w.full.emplace(make_matrix());
+    return solve_banded(spin_speed, *w.full, dofs, rcond);
+  }
+  add_point_effects(rotor(), w.system_node, spin_speed, whirl_frequency, z);
+  w.forces.assign(z.size(), 0.0);
+  add_unbalance_forces(spin_speed, w.system_node, w.forces);
+  for (const Bearing& b : rotor().bearings)
+    if (b.rigid) {
+      w.forces[dof_index(w.system_node[b.node], Dof::kU)] = 0.0;
+      w.forces[dof_index(w.system_node[b.node], Dof::kV)] = 0.0;
+    }
+  const SolveStatus status = z.solve_in_place(w.forces, rcond);
+  dofs.assign(dof_count(), 0.0);
+  if (status == SolveStatus::kSingular) return status;
+  // Back to every section node: span ends directly, chain interiors from the state at the
+  // chain's left end, s(z) = T(0 .. z) s(0).
+  for (std::size_t n = 0; n < w.spans.size(); ++n) {
+    const Span& span = w.spans[n];
+    for (std::size_t end = 0; end < 2; ++end)
+      for (int d = 0; d < kDofsPerNode; ++d)
+        dofs[(span.first + end * (span.last + 1 - span.first)) * kDofsPerNode + d] =
+            w.forces[(n + end) * kDofsPerNode + d];
+    if (span.first == span.last) continue;
+    for (const Dof* plane : {kXPlane, kYPlane}) {
+      Eigen::Vector4cd ends;  // (w, w') at both ends of the chain
+      for (int end = 0; end < 2; ++end)
+        for (int d = 0; d < 2; ++d) ends(2 * end + d) = w.forces[dof_index(n + end, plane[d])];
+      Eigen::Vector4cd state;
+      state.head<2>() = ends.head<2>();
+      state.tail<2>() = span.left_forces.cast<std::complex<double>>() * ends;
+      for (std::size_t s = span.first; s < span.last; ++s) {
+        const Eigen::Vector2cd d = w.transfer[s].topRows<2>().cast<std::complex<double>>() * state;
+        dofs[dof_index(s + 1, plane[0])] = d(0);
+        dofs[dof_index(s + 1, plane[1])] = d(1);
+      }
+    }
+  }
+  return status;
 }
 
 }  // namespace rotor

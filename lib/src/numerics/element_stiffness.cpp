@@ -148,7 +148,11 @@ Eigen::Matrix4d exact_element_stiffness(double length,
 }
 
 int clamped_clamped_count_below(double x) {
-  if (x <= 0.0) return 0;
+  if (!(x > 0.0)) return 0;
+  // floor(x / pi) must fit an int with room for sums over elements; beyond 1e6 modes per element
+  // no count is meaningful (and the caller's frequencies are absurd).
+  constexpr double kLargestCountedX = 1e6 * kPi;
+  if (x > kLargestCountedX) x = kLargestCountedX;
   const int i = static_cast<int>(std::floor(x / kPi));
   const double sign = (1.0 / std::cosh(x) - std::cos(x)) >= 0.0 ? 1.0 : -1.0;  // sgn(1 - cC)
   const double parity = (i % 2 == 0) ? 1.0 : -1.0;

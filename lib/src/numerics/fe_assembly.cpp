@@ -73,17 +73,22 @@ void add_model(const Rotor& rotor,
   }
 }
 
+// The finite element mesh: each section into its own `elements`, or into
+// options.elements_per_section when that is > 0.
+Mesh fe_mesh(const Rotor& rotor, const FeOptions& options) {
+  assert(options.elements_per_section >= 0);
+  if (options.elements_per_section == 0) return build_mesh(rotor, Discretization::kElements);
+  Rotor subdivided = rotor;
+  for (Section& s : subdivided.sections) s.elements = options.elements_per_section;
+  return build_mesh(subdivided, Discretization::kElements);
+}
+
 }  // namespace
 
 FeAssembler::FeAssembler(const Rotor& rotor, const FeOptions& options)
-    : rotor_(&rotor), options_(options) {
-  assert(validate(rotor).empty() && options.elements_per_section >= 0);
-  Rotor subdivided = rotor;
-  if (options.elements_per_section > 0)
-    for (Section& s : subdivided.sections) s.elements = options.elements_per_section;
-  mesh_ = build_mesh(subdivided);
-  element_matrices_.reserve(mesh_.elements.size());
-  for (const Element& e : mesh_.elements) {
+    : SystemAssembler(rotor, fe_mesh(rotor, options)), options_(options) {
+  element_matrices_.reserve(mesh().elements.size());
+  for (const Element& e : mesh().elements) {
     const Section& s = rotor.sections[e.section];
     BeamElementProperties p;
     p.length = e.length;
@@ -101,18 +106,6 @@ FeAssembler::FeAssembler(const Rotor& rotor, const FeOptions& options)
     }
     element_matrices_.push_back(beam_element_matrices(p, options.beam));
   }
-  for (const Bearing& b : rotor.bearings) {
-    if (!b.rigid) continue;
-    const std::size_t m = mesh_.mesh_node_of_user[b.node];
-    constrained_.push_back(dof_index(m, Dof::kU));
-    constrained_.push_back(dof_index(m, Dof::kV));
-  }
-  std::sort(constrained_.begin(), constrained_.end());
-  constrained_.erase(std::unique(constrained_.begin(), constrained_.end()), constrained_.end());
-}
-
-BandMatrix FeAssembler::make_matrix() const {
-  return BandMatrix(dof_count(), kHalfBandwidth, kHalfBandwidth);
 }
 
 void FeAssembler::assemble(double spin_speed, double whirl_frequency, BandMatrix& z) const {
@@ -120,23 +113,10 @@ void FeAssembler::assemble(double spin_speed, double whirl_frequency, BandMatrix
   z.set_zero();
   const std::complex<double> g(0.0, whirl_frequency * spin_speed);  // i omega Omega
   add_model(
-      *rotor_, mesh_, element_matrices_, 1.0, -whirl_frequency * whirl_frequency, g,
+      rotor(), mesh(), element_matrices_, 1.0, -whirl_frequency * whirl_frequency, g,
       [&](std::size_t i, std::size_t j, std::complex<double> v) { z.add(i, j, v); },
       [&](const Bearing& b) { return b.impedance(spin_speed, whirl_frequency); });
-  for (std::size_t dof : constrained_) z.constrain(dof);
-}
-
-void FeAssembler::unbalance_forces(double spin_speed,
-                                   std::vector<std::complex<double>>& forces) const {
-  forces.assign(dof_count(), 0.0);
-  const double w2 = spin_speed * spin_speed;
-  for (const Unbalance& u : rotor_->unbalances) {
-    const std::size_t m = mesh_.mesh_node_of_user[u.node];
-    const std::complex<double> f = u.mass_eccentricity * w2 * std::polar(1.0, u.phase);
-    forces[dof_index(m, Dof::kU)] += f;
-    forces[dof_index(m, Dof::kV)] += std::complex<double>(0.0, -1.0) * f;
-  }
-  for (std::size_t dof : constrained_) forces[dof] = 0.0;
+  for (std::size_t dof : constrained_dofs()) z.constrain(dof);
 }
 
 FeSystemMatrices FeAssembler::system_matrices(double spin_speed,
@@ -158,23 +138,24 @@ FeSystemMatrices FeAssembler::system_matrices(double spin_speed,
   };
   auto no_bearing = [](const Bearing&) -> Eigen::Matrix2cd { return Eigen::Matrix2cd::Zero(); };
   add_model(
-      *rotor_, mesh_, element_matrices_, 1.0, 0.0, 0.0,
+      rotor(), mesh(), element_matrices_, 1.0, 0.0, 0.0,
       [&](std::size_t i, std::size_t j, std::complex<double> v) {
         stiffness(i, j) += v.real();
         damping(i, j) += v.imag();
       },
       bearing_block);
   add_model(
-      *rotor_, mesh_, element_matrices_, 0.0, 1.0, 0.0,
+      rotor(), mesh(), element_matrices_, 0.0, 1.0, 0.0,
       [&](std::size_t i, std::size_t j, std::complex<double> v) { mass(i, j) += v.real(); },
       no_bearing);
   add_model(
-      *rotor_, mesh_, element_matrices_, 0.0, 0.0, 1.0,
+      rotor(), mesh(), element_matrices_, 0.0, 0.0, 1.0,
       [&](std::size_t i, std::size_t j, std::complex<double> v) { gyroscopic(i, j) += v.real(); },
       no_bearing);
   FeSystemMatrices s;
   for (std::size_t i = 0; i < n; ++i)
-    if (!std::binary_search(constrained_.begin(), constrained_.end(), i)) s.free_dofs.push_back(i);
+    if (!std::binary_search(constrained_dofs().begin(), constrained_dofs().end(), i))
+      s.free_dofs.push_back(i);
   const std::size_t f = s.free_dofs.size();
   s.mass.resize(f, f);
   s.damping.resize(f, f);

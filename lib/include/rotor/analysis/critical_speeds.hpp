@@ -89,8 +89,11 @@ struct CriticalSpeeds {
 // Not thread-safe (one workspace); construct once per rotor and thread.
 class CriticalSpeedSolver {
  public:
-  // `rotor` must be valid and outlive the solver.
-  CriticalSpeedSolver(const Rotor& rotor, const CriticalSpeedOptions& options = {});
+  // `rotor` must be valid and outlive the solver. One exact element per section unless the
+  // subdivided mesh is wanted (mesh.hpp): the critical speeds are the same either way.
+  explicit CriticalSpeedSolver(const Rotor& rotor,
+                               const CriticalSpeedOptions& options = {},
+                               Discretization discretization = Discretization::kSections);
 
   const Mesh& mesh() const { return mesh_; }
   const CriticalSpeedOptions& options() const { return options_; }

@@ -16,11 +16,14 @@ struct DeflectedShape {
   std::vector<std::complex<double>> x, y;  // complex amplitudes of u and v at z
 };
 
-// Intervals per element: 33 points per element, shared ends written once.
+// Intervals per element of the case's subdivision (Section::elements): 33 points per element,
+// shared ends written once.
 inline constexpr int kShapeIntervalsPerElement = 32;
 
 // Samples the shape whose mesh DOFs (4 per mesh node, conventions.hpp) are `dofs`, in harmonic
-// motion at whirl_frequency [rad/s], `intervals` intervals per element. Returns false, leaving
+// motion at whirl_frequency [rad/s], `intervals` intervals per part of each element
+// (Element::parts: a whole-section element is sampled as its subdivisions would be). Returns
+// false, leaving
 // `shape` empty, when an element is at one of its clamped-clamped poles (its interior is then not
 // fixed by its ends; subdivide it).
 bool sample_deflected_shape(const Mesh& mesh,
@@ -32,9 +35,11 @@ bool sample_deflected_shape(const Mesh& mesh,
 // The mode shape of each critical speed in `speeds` (from CriticalSpeedSolver with `options`):
 // forward circular whirl x = w(z), y = -i w(z) with w real, normalized to max |w| = 1 over the
 // sampled points and signed so that its largest value is positive. A multiple critical speed (two
-// speeds within 1e-9 of each other) gets mutually orthogonal nodal vectors. When a critical speed
-// falls on an element pole, the shape is computed on the same rotor with every section's elements
-// doubled (the exact method's critical speeds do not depend on the subdivision).
+// speeds within 1e-9 of each other) gets mutually orthogonal nodal vectors. Shapes are solved on
+// one exact element per section and sampled inside it from the exact element shape; when a
+// critical speed falls on a section's element pole (its interior is then not fixed by its ends),
+// the shape is computed on the rotor with every section's elements doubled (the exact method's
+// critical speeds do not depend on the subdivision).
 std::vector<DeflectedShape> critical_speed_shapes(const Rotor& rotor,
                                                   const std::vector<double>& speeds,
                                                   const CriticalSpeedOptions& options);

@@ -29,6 +29,12 @@ std::vector<ResponsePeak> response_peaks(UnbalanceResponseSolver& solver,
                                          std::size_t node,
                                          double relative_tolerance = 1e-10);
 
+// The peaks of every node in `nodes`, in that order (the noise floor computed once).
+std::vector<ResponsePeak> response_peaks(UnbalanceResponseSolver& solver,
+                                         const UnbalanceResponse& response,
+                                         const std::vector<std::size_t>& nodes,
+                                         double relative_tolerance = 1e-10);
+
 // The displacement (X, Y) [m] of a user node at a spin speed [rad/s] from any formulation
 // (exact, finite element, one-mass): a status, and the values when not singular.
 using NodeDisplacementFunction = std::function<SolveStatus(
@@ -39,6 +45,19 @@ using NodeDisplacementFunction = std::function<SolveStatus(
 std::vector<ResponsePeak> response_peaks(const NodeDisplacementFunction& displacement,
                                          bool conservative,
                                          const UnbalanceResponse& response,
+                                         std::size_t node,
+                                         double relative_tolerance = 1e-10);
+
+// The largest major semi-axis over every node at each speed of `response` (infinite where
+// singular): the reference of the noise floor above. O(speeds x nodes); a caller searching many
+// nodes of one response computes it once and passes it to the overload below.
+std::vector<double> largest_major_per_speed(const UnbalanceResponse& response);
+
+// response_peaks() with largest_major_per_speed(response) given.
+std::vector<ResponsePeak> response_peaks(const NodeDisplacementFunction& displacement,
+                                         bool conservative,
+                                         const UnbalanceResponse& response,
+                                         const std::vector<double>& largest_major,
                                          std::size_t node,
                                          double relative_tolerance = 1e-10);
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <complex>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "rotor/analysis/orbit.hpp"
@@ -9,6 +10,7 @@
 #include "rotor/numerics/band_matrix.hpp"
 #include "rotor/numerics/dynamic_stiffness.hpp"
 #include "rotor/numerics/solve_status.hpp"
+#include "rotor/numerics/system_assembler.hpp"
 
 namespace rotor {
 
@@ -21,15 +23,22 @@ struct PointSolution {
   std::vector<std::complex<double>> dofs;  // size dof_count(), empty when singular
 };
 
-// Solves Z(Omega, Omega) q = F(Omega) one spin speed at a time (thesis section 4.6), reusing its
-// assembler and workspace: construct once per rotor, call solve() per speed. Not thread-safe; use
-// one solver per thread.
+// Solves Z(Omega, Omega) q = F(Omega) one spin speed at a time (thesis section 4.6) for any
+// formulation of the shaft (system_assembler.hpp), reusing its assembler and workspace: construct
+// once per rotor, call solve() per speed. Not thread-safe; use one solver per thread (solvers may
+// share one assembler).
 class UnbalanceResponseSolver {
  public:
-  // `rotor` must be valid and outlive the solver.
-  explicit UnbalanceResponseSolver(const Rotor& rotor);
+  // The exact formulation (DynamicStiffnessAssembler) of `rotor`, which must be valid and outlive
+  // the solver.
+  explicit UnbalanceResponseSolver(const Rotor& rotor,
+                                   Discretization discretization = Discretization::kSections);
+  // Any formulation: the finite element one is UnbalanceResponseSolver(
+  // std::make_shared<FeAssembler>(rotor, options)).
+  explicit UnbalanceResponseSolver(std::shared_ptr<const SystemAssembler> assembler);
 
-  const DynamicStiffnessAssembler& assembler() const { return assembler_; }
+  const SystemAssembler& assembler() const { return *assembler_; }
+  const std::shared_ptr<const SystemAssembler>& shared_assembler() const { return assembler_; }
 
   PointSolution solve(double spin_speed);
 
@@ -48,8 +57,11 @@ class UnbalanceResponseSolver {
                                       double* rcond);
 
  private:
-  DynamicStiffnessAssembler assembler_;
-  BandMatrix matrix_;
+  // Solves at spin_speed, leaving the solution (or garbage, when singular) in rhs_.
+  SolveStatus solve_in_place(double spin_speed, double* rcond);
+
+  std::shared_ptr<const SystemAssembler> assembler_;
+  std::unique_ptr<SolveWorkspace> workspace_;
   std::vector<std::complex<double>> rhs_;
 };
 
@@ -75,10 +87,16 @@ struct UnbalanceResponse {
   std::size_t singular_count() const;
 };
 
-// Sweeps `spin_speeds` [rad/s]; speeds are independent and run on all cores (OpenMP), with
-// results identical to a one-thread run, bit for bit (each speed is solved by the same code from
-// the same inputs, whatever the thread). Memory: the result plus one band matrix per thread; no
-// full solution vector is kept. `progress` counts speeds (progress.hpp).
+// Sweeps `spin_speeds` [rad/s] with the formulation `assembler`; speeds are independent and run
+// on all cores (OpenMP), with results identical to a one-thread run, bit for bit (each speed is
+// solved by the same code from the same inputs, whatever the thread). Memory: the result plus one
+// band matrix per thread; no full solution vector is kept. `progress` counts speeds
+// (progress.hpp).
+UnbalanceResponse unbalance_response(const std::shared_ptr<const SystemAssembler>& assembler,
+                                     const std::vector<double>& spin_speeds,
+                                     const ProgressCallback& progress = {});
+
+// The same sweep with the exact formulation, one exact element per section.
 UnbalanceResponse unbalance_response(const Rotor& rotor,
                                      const std::vector<double>& spin_speeds,
                                      const ProgressCallback& progress = {});

@@ -1,11 +1,12 @@
 #pragma once
 #include <complex>
-#include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "rotor/model/mesh.hpp"
 #include "rotor/model/rotor.hpp"
 #include "rotor/numerics/band_matrix.hpp"
+#include "rotor/numerics/system_assembler.hpp"
 
 namespace rotor {
 
@@ -13,36 +14,41 @@ namespace rotor {
 // that Z q = F (thesis section 4.4): exact shaft elements in both planes overlapped at shared
 // nodes, then disks, bearings and unbalances added directly at their nodes' DOFs (thesis
 // recommendation 1), and rigid supports applied as exact constraints u = v = 0.
-// The mesh, the constraint list and the band layout are built once; assemble() is the per-speed
-// work. Half-bandwidth 7: an element couples the 8 DOFs of two adjacent nodes.
-class DynamicStiffnessAssembler {
+// The mesh, the constraint list and the band layout are built once (system_assembler.hpp);
+// assemble() is the per-speed work.
+class DynamicStiffnessAssembler final : public SystemAssembler {
  public:
-  static constexpr int kHalfBandwidth = 7;
+  // `rotor` must be valid (validate()) and outlive the assembler. Discretization::kSections (one
+  // exact element per section, mesh.hpp) unless a caller needs the subdivided mesh itself.
+  // `condense_chains` (kSections only) selects the condensed solve below; false solves the whole
+  // band (for comparison in tests and benchmarks).
+  explicit DynamicStiffnessAssembler(const Rotor& rotor,
+                                     Discretization discretization = Discretization::kSections,
+                                     bool condense_chains = true);
 
-  // `rotor` must be valid (validate()) and outlive the assembler.
-  explicit DynamicStiffnessAssembler(const Rotor& rotor);
+  void assemble(double spin_speed, double whirl_frequency, BandMatrix& z) const override;
 
-  const Rotor& rotor() const { return *rotor_; }
-  const Mesh& mesh() const { return mesh_; }
-  std::size_t dof_count() const { return mesh_.dof_count(); }
+  std::unique_ptr<SolveWorkspace> make_workspace() const override;
 
-  // A matrix of the right size and bandwidth for assemble().
-  BandMatrix make_matrix() const;
-
-  // Fills `z` with Z at spin speed Omega and whirl frequency omega [rad/s].
-  void assemble(double spin_speed, double whirl_frequency, BandMatrix& z) const;
-
-  // Fills `forces` with the synchronous unbalance forces at spin speed Omega [N]; zero at
-  // constrained DOFs.
-  void unbalance_forces(double spin_speed, std::vector<std::complex<double>>& forces) const;
-
-  // Global DOFs held at zero by rigid bearings.
-  const std::vector<std::size_t>& constrained_dofs() const { return constrained_; }
+  // On the section mesh, with condense_chains: the same solution, from a smaller and better
+  // conditioned system. Runs of consecutive sections with no point effect between them whose
+  // frequency parameters x = lambda L add up to at most kMaxTransferX (transfer_matrix.hpp) are
+  // joined into one element per run, its stiffness from the product of the sections' transfer
+  // matrices (exact, like the exact element, and accurate to ~ n eps for n sections, where an
+  // assembled chain of n short elements loses eps n^4); the displacements inside a run follow
+  // from the state at its left end. Sections with x above the limit stay exact elements of their
+  // own. The reported rcond is that of the condensed system. At a speed where a run is at a
+  // natural frequency of its own with both ends clamped, the whole band is solved instead.
+  SolveStatus solve_unbalance(double spin_speed,
+                              SolveWorkspace& workspace,
+                              std::vector<std::complex<double>>& dofs,
+                              double* rcond) const override;
 
  private:
-  const Rotor* rotor_;
-  Mesh mesh_;
-  std::vector<std::size_t> constrained_;
+  struct ChainWorkspace;
+
+  bool condense_chains_;
+  std::vector<bool> carries_point_effect_;  // per user node: ends, disks, bearings, unbalances
 };
 
 }  // namespace rotor

@@ -41,7 +41,8 @@ double frequency_parameter(double length,
 // Number of natural frequencies of the element with both ends clamped that lie strictly below
 // the frequency parameter x, i.e. roots of cos x cosh x = 1 in (0, x): the J0 term of the
 // Wittrick-Williams count (Williams & Wittrick 1970): J0 = i - (1 - (-1)^i sgn(1 - c C)) / 2,
-// i = floor(x / pi).
+// i = floor(x / pi). x above 1e6 pi counts as 1e6 pi (about a million modes; no real element
+// comes near it), so the count always fits an int.
 int clamped_clamped_count_below(double x);
 
 }  // namespace rotor

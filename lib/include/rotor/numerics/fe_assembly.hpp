@@ -8,6 +8,7 @@
 #include "rotor/model/rotor.hpp"
 #include "rotor/numerics/band_matrix.hpp"
 #include "rotor/numerics/fe_beam_element.hpp"
+#include "rotor/numerics/system_assembler.hpp"
 
 namespace rotor {
 
@@ -36,10 +37,8 @@ struct FeSystemMatrices {
 // with the same disks, bearings, unbalances, DOF ordering (u, theta, v, psi) per node and
 // half-bandwidth 7 as the exact DynamicStiffnessAssembler, so that the same banded solve and the
 // same result types serve both formulations. Element matrices are computed once, at construction.
-class FeAssembler {
+class FeAssembler final : public SystemAssembler {
  public:
-  static constexpr int kHalfBandwidth = 7;
-
   // `rotor` must be valid (validate()) and outlive the assembler. Timoshenko elements take the
   // shear modulus from the section's material (0 = E / 2.6, nu = 0.3), the shear coefficient
   // from circular_shear_coefficient() of the section's diameters (a section given by area and I
@@ -47,23 +46,13 @@ class FeAssembler {
   // from its polar moment 2 I (an axisymmetric section).
   FeAssembler(const Rotor& rotor, const FeOptions& options);
 
-  const Rotor& rotor() const { return *rotor_; }
-  const Mesh& mesh() const { return mesh_; }
   const FeOptions& options() const { return options_; }
-  std::size_t dof_count() const { return mesh_.dof_count(); }
-
-  BandMatrix make_matrix() const;
 
   // Fills `z` with the dynamic stiffness Z = K + i omega (C + Omega G) - omega^2 M of the full
   // model (bearing impedance from Bearing::impedance(Omega, omega), rigid DOFs constrained),
   // at spin speed Omega and whirl frequency omega [rad/s]: the contract of
   // DynamicStiffnessAssembler::assemble with the shaft elements replaced by finite elements.
-  void assemble(double spin_speed, double whirl_frequency, BandMatrix& z) const;
-
-  // Synchronous unbalance forces at Omega [N] (conventions.hpp); zero at constrained DOFs.
-  void unbalance_forces(double spin_speed, std::vector<std::complex<double>>& forces) const;
-
-  const std::vector<std::size_t>& constrained_dofs() const { return constrained_; }
+  void assemble(double spin_speed, double whirl_frequency, BandMatrix& z) const override;
 
   // Dense M, C(Omega), G, K(Omega) over the free DOFs (FeSystemMatrices), for eigenanalysis.
   // `include_bearing_damping` = false leaves C zero and `symmetric_bearings` = true replaces each
@@ -74,11 +63,8 @@ class FeAssembler {
                                    bool symmetric_bearings = false) const;
 
  private:
-  const Rotor* rotor_;
   FeOptions options_;
-  Mesh mesh_;
   std::vector<BeamElementMatrices> element_matrices_;  // per mesh element
-  std::vector<std::size_t> constrained_;
 };
 
 }  // namespace rotor
