@@ -23,3 +23,4 @@ rotor_add_benchmark(speed_point_bench SOURCES speed_point_bench.cpp LIBS rotor::
 rotor_add_benchmark(sweep_bench SOURCES sweep_bench.cpp LIBS rotor::core)
 rotor_add_benchmark(critical_speeds_bench SOURCES critical_speeds_bench.cpp LIBS rotor::core)
 rotor_add_benchmark(fe_response_bench SOURCES fe_response_bench.cpp LIBS rotor::core)
+rotor_add_benchmark(report_bench SOURCES report_bench.cpp LIBS rotor::report rotor::plot rotor::io)

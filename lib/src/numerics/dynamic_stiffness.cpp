@@ -100,6 +100,9 @@ DynamicStiffnessAssembler::DynamicStiffnessAssembler(const Rotor& rotor,
   for (const Disk& d : rotor.disks) carries_point_effect_[d.node] = true;
   for (const Bearing& b : rotor.bearings) carries_point_effect_[b.node] = true;
   for (const Unbalance& u : rotor.unbalances) carries_point_effect_[u.node] = true;
+  // x = lambda L = L (rho A / E I)^(1/4) omega^(1/2): the speed-independent factor, once.
+  for (const Element& e : mesh().elements)
+    x_per_root_omega_.push_back(e.length * std::pow(e.mass_per_length / e.bending_stiffness, 0.25));
 }
 
 void DynamicStiffnessAssembler::assemble(double spin_speed,
@@ -148,16 +151,14 @@ SolveStatus DynamicStiffnessAssembler::solve_unbalance(double spin_speed,
   w.system_node.assign(section_count + 1, std::numeric_limits<std::size_t>::max());
   w.system_node[0] = 0;
   bool fallback = false;
+  const double root_omega = std::sqrt(std::abs(whirl_frequency));
   for (std::size_t s = 0; s < section_count;) {
     Span span;
     span.first = span.last = s;
-    double x = frequency_parameter(sections[s].length, sections[s].bending_stiffness,
-                                   sections[s].mass_per_length, whirl_frequency);
+    double x = x_per_root_omega_[s] * root_omega;
     if (x <= kMaxTransferX) {
       while (span.last + 1 < section_count && !carries_point_effect_[span.last + 1]) {
-        const Element& next = sections[span.last + 1];
-        const double next_x = frequency_parameter(next.length, next.bending_stiffness,
-                                                  next.mass_per_length, whirl_frequency);
+        const double next_x = x_per_root_omega_[span.last + 1] * root_omega;
         if (x + next_x > kMaxTransferX) break;
         x += next_x;
         ++span.last;

@@ -20,7 +20,8 @@ namespace rotor {
 // Every entry is >= 0, so products of transfer matrices (a chain of elements) involve no
 // cancellation: unlike an assembled stiffness matrix, whose entries grow as E I / L^3 and whose
 // condition number grows as n^4 with the number of elements n, a chain's transfer matrix is
-// accurate to about n eps. Its entries grow as cosh x, so it is used only for x <= kMaxX.
+// accurate to about n eps. Its entries grow as cosh x, so it is used only for x <= kMaxTransferX
+// (there cosh x < 2.4 and the series below need at most 9 terms).
 //
 // x = (rho A omega^2 / E I)^(1/4) L must be <= kMaxTransferX.
 inline constexpr double kMaxTransferX = 1.5;
