@@ -58,7 +58,8 @@ rotor_add_test(report_definition_test SOURCES report_definition_test.cpp LIBS ro
 rotor_add_test(report_render_test SOURCES report_render_test.cpp LIBS rotor::report LABELS report)
 rotor_add_test(report_command_test SOURCES report_command_test.cpp LABELS report)
 rotor_add_test(report_browser_test SOURCES report_browser_test.cpp LABELS report browser)
-foreach(test report_command_test report_browser_test)
+rotor_add_test(golden_report_test SOURCES golden_report_test.cpp LABELS report golden)
+foreach(test report_command_test report_browser_test golden_report_test)
   target_compile_definitions(${test} PRIVATE ROTOR_EXECUTABLE="$<TARGET_FILE:rotor>"
                              ROTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   add_dependencies(${test} rotor)
