@@ -36,15 +36,6 @@ if(ROTOR_FUZZ)  # every target instrumented for libFuzzer's coverage, and saniti
   target_link_options(rotor_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The program version, from git when there is a checkout (no timestamps: reports are reproducible).
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE ROTOR_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT ROTOR_GIT_DESCRIBE)
-  set(ROTOR_GIT_DESCRIBE "unknown")
-endif()
-
 add_subdirectory(lib)
 add_subdirectory(report)
 

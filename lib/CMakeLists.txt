@@ -58,5 +58,14 @@ target_link_libraries(rotor_io
   PUBLIC rotor_core tomlplusplus::tomlplusplus
   PRIVATE nlohmann_json::nlohmann_json rotor_warnings)
 
-configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rotor/version.hpp @ONLY)
+# The program version, from git describe when there is a checkout (no timestamps: reports are
+# reproducible), refreshed at every build (cmake/write_version.cmake).
+set(ROTOR_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/rotor/version.hpp)
+add_custom_target(rotor_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.hpp.in -DOUTPUT=${ROTOR_VERSION_HEADER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${ROTOR_VERSION_HEADER}
+  COMMENT "" VERBATIM)
+add_dependencies(rotor_io rotor_version)
 target_include_directories(rotor_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
