@@ -93,6 +93,31 @@ TEST(Campbell, SynchronousCrossingOfAnIsotropicJeffcott) {
   EXPECT_TRUE(d.instabilities.empty());
 }
 
+// Thesis test case 2 with all eight bearing coefficients loses stability once, in a forward
+// mode near 5133 rpm, at about 9833 rpm. The onset is a property of the rotor, not of the mesh:
+// with 4 and 16 finite elements per section it agrees to 1e-4 (the element's h^4 convergence),
+// and each mesh reports that one onset only. (On the 16-element mesh a double real eigenvalue
+// split by rounding into a "pair" with a 1e-8 rpm whirl frequency used to rank as mode 1 at
+// 10950 rpm, renumbering the modes and reporting the same instability twice more.)
+TEST(Campbell, ThesisCase2LosesStabilityOnceOnAnyMesh) {
+  const Case c = rotor::testing::load_thesis_case("case2-full-2el");
+  std::vector<double> speeds;
+  for (int i = 0; i <= 40; ++i) speeds.push_back(rpm_to_rad_per_s(9000.0 + 50.0 * i));
+  std::vector<double> onsets;
+  for (int per_section : {4, 16}) {
+    const CampbellDiagram d =
+        campbell_diagram(c.rotor, {per_section, BeamTheory::kEulerBernoulli}, speeds, 6);
+    ASSERT_EQ(d.instabilities.size(), 1u) << per_section << " elements per section";
+    EXPECT_EQ(d.instabilities[0].whirl, 1);
+    EXPECT_TRUE(d.instabilities[0].refined);
+    onsets.push_back(d.instabilities[0].spin_speed);
+    for (const DampedModes& p : d.points)
+      for (const DampedMode& m : p.modes) EXPECT_GT(m.whirl_frequency, rpm_to_rad_per_s(1000.0));
+  }
+  EXPECT_TRUE(relatively_near(onsets[0], onsets[1], 1e-4));
+  EXPECT_TRUE(relatively_near(onsets[1], rpm_to_rad_per_s(9832.85), 1e-5));
+}
+
 // [campbell] in a case file: campbell.csv has one row per speed and mode with the documented
 // columns, and summary.json carries the crossings and the stability verdict. Thesis test case 2's
 // full bearing coefficients (held constant over speed, as the thesis does) make the rotor

@@ -69,9 +69,13 @@ int report(const ReportOptions& options) {
   std::string path = options.path;
   if (fs::is_directory(path)) path = (fs::path(path) / "report.toml").string();
   const SourceText source = read_source(path);
-  // A report definition has a [report] table; anything else is read as a case file.
+  // A report definition has a [report] table, and a file named report.toml (a folder's) is one
+  // unless it is a case file (has [case]): its missing [report] is then the definition's error,
+  // not "the [case] table is missing". Anything else is read as a case file.
   const toml::table root = parse_toml(source);
-  if (root.contains("report")) return definition_report(path, options.common);
+  const bool named_as_definition = fs::path(path).filename() == "report.toml";
+  if (root.contains("report") || (named_as_definition && !root.contains("case")))
+    return definition_report(path, options.common);
   return design_report(source, options.common);
 }
 

@@ -63,6 +63,13 @@ int small_integer(TableReader& r, std::string_view key, int lo, int hi, int fall
   return static_cast<int>(*v);
 }
 
+// The key `key` of `r`'s table, for a check after loading: at its value, or at the table when it
+// is absent.
+KeyLocation key_location(const TableReader& r, std::string_view key) {
+  const toml::node* node = r.table().get(key);
+  return {fmt::format("{}.{}", r.where(), key), node ? location_of(r.file(), *node) : r.location()};
+}
+
 // A user node number (1-based in the file) -> 0-based.
 std::size_t node_number(TableReader& r, std::string_view key) {
   const std::optional<std::int64_t> v = r.optional_integer(key);
@@ -135,6 +142,8 @@ std::optional<CaseRef> read_case_ref(TableReader& r, bool optional_case = false)
   check_case_name(ref.name, ref.where, r.where() + ".case");
   if (const toml::node* sweep = r.node("sweep"))
     ref.variant.sweep = read_range(*sweep, r.file(), r.where() + ".sweep", false);
+  for (std::string_view key : kVariantKeys)
+    if (key != "case" && r.has(key)) ref.variant_keys.emplace(key, key_location(r, key));
   ref.variant.point_mass_disks = r.optional_bool("point_mass_disks").value_or(false);
   if (const auto model = r.optional_string("model")) {
     const auto f = formulation_from_string(*model);
@@ -309,6 +318,7 @@ FigureSpec read_figure(const toml::table& table,
         CurveSpec curve;
         curve.source = *read_case_ref(c);
         curve.node = node_number(c, "node");
+        curve.node_key = key_location(c, "node");
         const std::string q = c.optional_string("quantity").value_or("major");
         if (q == "major")
           curve.quantity = figures::ResponseQuantity::kMajor;
@@ -333,9 +343,12 @@ FigureSpec read_figure(const toml::table& table,
       f.speed_rpm = r.number("speed");
       r.require_positive("speed", f.speed_rpm);
       if (const auto nodes = r.optional_numbers("nodes"))
-        for (double n : *nodes) {
+        for (std::size_t i = 0; i < nodes->size(); ++i) {
+          const double n = (*nodes)[i];
           if (n < 1 || n != std::floor(n)) r.fail("nodes", "must be node numbers >= 1");
           f.nodes.push_back(static_cast<std::size_t>(n) - 1);
+          f.node_keys.push_back({fmt::format("{}.nodes[{}]", where, i + 1),
+                                 location_of(file, *r.node("nodes")->as_array()->get(i))});
         }
       break;
     }
@@ -385,6 +398,7 @@ FigureSpec read_figure(const toml::table& table,
         series.mode = small_integer(s, "mode", 1, 100, 1);
         series.colour = small_integer(s, "colour", 0, 7, -1);
         const bool point_mass = s.optional_bool("point_mass_disks").value_or(false);
+        const KeyLocation point_mass_key = key_location(s, "point_mass_disks");
         const toml::node* cases = s.node("cases");
         const toml::array* array = cases ? cases->as_array() : nullptr;
         if (!array || array->empty()) s.fail("cases", "is required: an array of case names");
@@ -397,6 +411,8 @@ FigureSpec read_figure(const toml::table& table,
           ref.where = location_of(file, n);
           check_case_name(ref.name, ref.where, s.where() + ".cases");
           ref.variant.point_mass_disks = point_mass;
+          if (s.has("point_mass_disks"))
+            ref.variant_keys.emplace("point_mass_disks", point_mass_key);
           series.cases.push_back(std::move(ref));
         }
         series.x = s.optional_numbers("x").value_or(std::vector<double>{});
@@ -409,6 +425,7 @@ FigureSpec read_figure(const toml::table& table,
     case FigureKind::kBearingCoefficients: {
       f.source = read_case_ref(r);
       f.bearing = static_cast<std::size_t>(small_integer(r, "bearing", 1, 1000, 1) - 1);
+      f.bearing_key = key_location(r, "bearing");
       const toml::node* speeds = r.node("speeds");
       if (!speeds) r.fail("speeds", "is required: {from, to, points} in rpm");
       f.speeds = read_range(*speeds, file, where + ".speeds", false);
@@ -488,11 +505,13 @@ CellSpec read_cell(const toml::node& node,
     p.quantity = Probe::Quantity::kPeakSpeed;
     p.index = small_integer(r, "peak", 1, 100, 1);
     p.node = node_number(r, "node");
+    p.node_key = key_location(r, "node");
   } else {
     p.quantity = Probe::Quantity::kMajorAt;
     p.speed_rpm = r.number("major_at");
     r.require_positive("major_at", p.speed_rpm);
     p.node = node_number(r, "node");
+    p.node_key = key_location(r, "node");
   }
   return p;
 }
@@ -610,33 +629,37 @@ class IdRegistry {
   std::map<std::string, std::uint32_t> first_use_;
 };
 
-void check_node(const Case& c, std::size_t node, const SourceLocation& where) {
-  const std::size_t nodes = c.one_mass ? 2 : c.rotor.node_count();
-  if (node >= nodes)
-    report_input_error(where,
-                       fmt::format("case '{}' has nodes 1 to {}, not {}", c.name, nodes, node + 1));
+// The variant key `key` given with `ref` (the case name when it came from elsewhere).
+KeyLocation variant_key(const CaseRef& ref, std::string_view key) {
+  const auto it = ref.variant_keys.find(key);
+  return it != ref.variant_keys.end() ? it->second : KeyLocation{std::string(key), ref.where};
 }
 
 // The case `ref` names, varied as it asks (loaded through `ev`). A one-mass case (no shaft, no
-// bearing list) can only be varied by its sweep, and only a one-mass case by model = "one-mass".
+// bearing list) can only be varied by its sweep, and only a one-mass case by model = "one-mass";
+// either fault is reported at the variant key.
 const Case& referenced_case(Evaluator& ev, const CaseRef& ref) {
   const Case& base = ev.base_case(ref.name, ref.where);
   const CaseVariant& v = ref.variant;
-  if (!base.one_mass && v.model == Formulation::kOneMass)
-    report_input_error(ref.where, fmt::format("case '{}' has no [one_mass] model; model = "
+  if (!base.one_mass && v.model == Formulation::kOneMass) {
+    const KeyLocation key = variant_key(ref, "model");
+    report_input_error(key.where, fmt::format("{}: case '{}' has no [one_mass] model; model = "
                                               "\"one-mass\" needs a one-mass case file",
-                                              ref.name));
+                                              key.path, ref.name));
+  }
   if (base.one_mass) {
-    const char* key = v.model && *v.model != Formulation::kOneMass ? "model"
-                      : v.point_mass_disks                         ? "point_mass_disks"
-                      : v.elements_per_section > 0                 ? "elements_per_section"
-                      : v.support_stiffness                        ? "support_stiffness"
-                                                                   : nullptr;
-    if (key)
-      report_input_error(ref.where,
-                         fmt::format("case '{}' is a one-mass model: {} does not apply to it (it "
-                                     "has no shaft, disks or bearing list)",
-                                     ref.name, key));
+    const char* name = v.model && *v.model != Formulation::kOneMass ? "model"
+                       : v.point_mass_disks                         ? "point_mass_disks"
+                       : v.elements_per_section > 0                 ? "elements_per_section"
+                       : v.support_stiffness                        ? "support_stiffness"
+                                                                    : nullptr;
+    if (name) {
+      const KeyLocation key = variant_key(ref, name);
+      report_input_error(key.where,
+                         fmt::format("{}: does not apply to case '{}', a one-mass model (it has "
+                                     "no shaft, disks or bearing list)",
+                                     key.path, ref.name));
+    }
   }
   return ev.variant_case(ref.name, ref.variant, ref.where);
 }
@@ -671,7 +694,7 @@ void check_figure(const FigureSpec& f, Evaluator& ev) {
     case FigureKind::kResponse:
       for (const CurveSpec& curve : f.curves) {
         const Case& c = referenced_case(ev, curve.source);
-        check_node(c, curve.node, curve.source.where);
+        check_node_reference(c, curve.node, curve.node_key);
         if (c.sweep_rpm.empty())
           report_input_error(
               curve.source.where,
@@ -680,7 +703,8 @@ void check_figure(const FigureSpec& f, Evaluator& ev) {
       break;
     case FigureKind::kOrbits: {
       const Case& c = shaft_case(ev, *f.source, "orbits");
-      for (std::size_t n : f.nodes) check_node(c, n, f.source->where);
+      for (std::size_t i = 0; i < f.nodes.size(); ++i)
+        check_node_reference(c, f.nodes[i], f.node_keys[i]);
       break;
     }
     case FigureKind::kModeShapes: {
@@ -702,10 +726,8 @@ void check_figure(const FigureSpec& f, Evaluator& ev) {
         for (const CaseRef& ref : series.cases) check_has_shaft(ev, ref);
       break;
     case FigureKind::kBearingCoefficients: {
-      const Case& c = referenced_case(ev, *f.source);
-      if (f.bearing >= c.rotor.bearings.size())
-        report_input_error(
-            f.where, fmt::format("case '{}' has {} bearings", c.name, c.rotor.bearings.size()));
+      check_bearing_reference(shaft_case(ev, *f.source, "bearing_coefficients"), f.bearing,
+                              f.bearing_key);
       break;
     }
   }
@@ -721,12 +743,13 @@ void check_table(const TableSpec& t, Evaluator& ev) {
           check_has_shaft(ev, p->source);
           break;
         case Probe::Quantity::kPeakSpeed:
-          check_node(referenced_case(ev, p->source), p->node, p->source.where);
+          check_node_reference(referenced_case(ev, p->source), p->node, p->node_key);
           break;
         case Probe::Quantity::kMajorAt: {
           CaseVariant v = p->source.variant;  // as the table computes it: a one-speed sweep
           v.sweep = SweepSpec{p->speed_rpm, p->speed_rpm, 1, false};
-          check_node(ev.variant_case(p->source.name, v, p->source.where), p->node, p->source.where);
+          check_node_reference(ev.variant_case(p->source.name, v, p->source.where), p->node,
+                               p->node_key);
           break;
         }
       }
@@ -803,6 +826,25 @@ ReportDefinition load_report_definition(const std::string& path) {
     d.sections.push_back(std::move(section));
   }
   return d;
+}
+
+void check_node_reference(const Case& c, std::size_t node, const KeyLocation& key) {
+  const std::size_t nodes = c.one_mass ? 2 : c.rotor.node_count();
+  if (node >= nodes)
+    report_input_error(key.where, fmt::format("{}: case '{}' has nodes 1 to {}, not {}", key.path,
+                                              c.name, nodes, node + 1));
+}
+
+void check_bearing_reference(const Case& c, std::size_t bearing, const KeyLocation& key) {
+  const std::size_t bearings = c.rotor.bearings.size();
+  if (bearing < bearings) return;
+  if (bearings == 0)  // a one-mass model
+    report_input_error(key.where,
+                       fmt::format("{}: case '{}' has no bearing list", key.path, c.name));
+  const std::string which =
+      bearings == 1 ? "only bearing 1" : fmt::format("bearings 1 to {}", bearings);
+  report_input_error(
+      key.where, fmt::format("{}: case '{}' has {}, not {}", key.path, c.name, which, bearing + 1));
 }
 
 void check_case_references(const ReportDefinition& definition, Evaluator& evaluator) {

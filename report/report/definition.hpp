@@ -4,6 +4,8 @@
 // tables (the source's values beside this project's). The format is documented in
 // docs/report-definition.md; every key is checked like a case file's (did-you-mean, file:line:col).
 #include <cstddef>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <variant>
@@ -16,16 +18,28 @@
 
 namespace rotor::report {
 
+// A key of a definition as a check made after loading names it: its path, as load errors name
+// keys ("section[1].figure[2].curve.node"), and the position of its value (of its table when the
+// key is absent and its default applies).
+struct KeyLocation {
+  std::string path;
+  SourceLocation where;
+};
+
 // A case as a figure or a cell names it: the case file and how it is varied.
 struct CaseRef {
   std::string name;
   CaseVariant variant;
-  SourceLocation where;
+  SourceLocation where;  // the case name
+  // The variant keys given with the case ("model", "point_mass_disks", ...), by key name: a check
+  // that finds one of them does not fit the case points at it.
+  std::map<std::string, KeyLocation, std::less<>> variant_keys;
 };
 
 struct CurveSpec {
   CaseRef source;
   std::size_t node = 0;  // 0-based
+  KeyLocation node_key;
   figures::ResponseQuantity quantity = figures::ResponseQuantity::kMajor;
   std::string label;
   int colour = -1;
@@ -93,7 +107,8 @@ struct FigureSpec {
   std::vector<PointSet> points;
   // orbits
   double speed_rpm = 0.0;
-  std::vector<std::size_t> nodes;  // 0-based; empty = all
+  std::vector<std::size_t> nodes;      // 0-based; empty = all
+  std::vector<KeyLocation> node_keys;  // one per entry of nodes ("nodes[2]")
   // mode_shapes
   std::vector<ShapeSpec> shapes;
   int columns = 1;
@@ -104,6 +119,7 @@ struct FigureSpec {
   std::vector<ParameterSeries> series;
   // bearing_coefficients
   std::size_t bearing = 0;  // 0-based
+  KeyLocation bearing_key;
   std::optional<SweepSpec> speeds;
 };
 
@@ -113,6 +129,7 @@ struct Probe {
   enum class Quantity { kCriticalSpeed, kPeakSpeed, kMajorAt } quantity;
   int index = 1;         // critical speed / peak number, 1-based
   std::size_t node = 0;  // peak, major_at: 0-based
+  KeyLocation node_key;  // peak, major_at
   double speed_rpm = 0;  // major_at
 };
 
@@ -158,5 +175,12 @@ ReportDefinition load_report_definition(const std::string& path);
 // uses them. Throws InputError at the reference; where build_definition_report checks the same
 // fault the message is the same, so this can run first to fail before any solve.
 void check_case_references(const ReportDefinition& definition, Evaluator& evaluator);
+
+// The reference checks check_case_references and build_definition_report both make, so that a
+// fault has one message: `node` (0-based) is a node of `c` (a one-mass case has two, the mass and
+// the bearing) and `bearing` (0-based) one of its bearings. Throw InputError at `key`
+// ("KEY.PATH: case 'NAME' has nodes 1 to N, not M").
+void check_node_reference(const Case& c, std::size_t node, const KeyLocation& key);
+void check_bearing_reference(const Case& c, std::size_t bearing, const KeyLocation& key);
 
 }  // namespace rotor::report

@@ -41,13 +41,6 @@ plot::Series point_series(const PointSet& p) {
   return s;
 }
 
-void check_node(const Case& c, std::size_t node, const SourceLocation& where) {
-  const std::size_t nodes = c.one_mass ? 2 : c.rotor.node_count();
-  if (node >= nodes)
-    report_input_error(where,
-                       fmt::format("case '{}' has nodes 1 to {}, not {}", c.name, nodes, node + 1));
-}
-
 // Critical speed `index` (1-based) of a case [rpm], NaN when the search found fewer.
 double critical_rpm(Evaluator& ev, const CaseRef& ref, int index) {
   const CriticalSpeeds& cs = ev.critical_speeds(ref.name, ref.variant, index, ref.where);
@@ -72,7 +65,7 @@ plot::Figure response_figure(const FigureSpec& f, Evaluator& ev) {
   std::string unit;
   for (const CurveSpec& spec : f.curves) {
     const Case& c = ev.variant_case(spec.source.name, spec.source.variant, spec.source.where);
-    check_node(c, spec.node, spec.source.where);
+    check_node_reference(c, spec.node, spec.node_key);
     const CaseResults& r = ev.results(spec.source.name, spec.source.variant, spec.source.where);
     if (r.response.spin_speeds.empty())
       report_input_error(spec.source.where,
@@ -108,10 +101,11 @@ plot::Figure response_figure(const FigureSpec& f, Evaluator& ev) {
 
 plot::Figure orbit_figure(const FigureSpec& f, Evaluator& ev) {
   const Case& c = ev.variant_case(f.source->name, f.source->variant, f.source->where);
+  for (std::size_t i = 0; i < f.nodes.size(); ++i)
+    check_node_reference(c, f.nodes[i], f.node_keys[i]);
   std::vector<std::size_t> nodes = f.nodes;
   if (nodes.empty())
     for (std::size_t n = 0; n < c.rotor.node_count(); ++n) nodes.push_back(n);
-  for (std::size_t n : nodes) check_node(c, n, f.source->where);
   const figures::NodeDisplacements d =
       figures::node_displacements(c.rotor, rpm_to_rad_per_s(f.speed_rpm));
   return figures::orbit_grid(c, d, nodes);
@@ -269,9 +263,7 @@ Built build_figure(const FigureSpec& f, Evaluator& ev, const figures::FigureSize
       return {parameter_figure(f, ev), ""};
     case FigureKind::kBearingCoefficients: {
       const Case& c = ev.variant_case(f.source->name, f.source->variant, f.source->where);
-      if (f.bearing >= c.rotor.bearings.size())
-        report_input_error(
-            f.where, fmt::format("case '{}' has {} bearings", c.name, c.rotor.bearings.size()));
+      check_bearing_reference(c, f.bearing, f.bearing_key);
       return {figures::bearing_coefficient_chart(c, f.bearing, f.speeds->speeds_rpm()), ""};
     }
     case FigureKind::kCampbell:
@@ -288,7 +280,7 @@ double probe_value(const Probe& p, Evaluator& ev) {
       return critical_rpm(ev, p.source, p.index);
     case Probe::Quantity::kPeakSpeed: {
       const Case& c = ev.variant_case(p.source.name, p.source.variant, p.source.where);
-      check_node(c, p.node, p.source.where);
+      check_node_reference(c, p.node, p.node_key);
       const CaseResults& r = ev.results(p.source.name, p.source.variant, p.source.where);
       int seen = 0;
       for (const ResponsePeak& peak : r.peaks)
@@ -299,7 +291,7 @@ double probe_value(const Probe& p, Evaluator& ev) {
       CaseVariant v = p.source.variant;
       v.sweep = SweepSpec{p.speed_rpm, p.speed_rpm, 1, false};
       const Case& c = ev.variant_case(p.source.name, v, p.source.where);
-      check_node(c, p.node, p.source.where);
+      check_node_reference(c, p.node, p.node_key);
       const CaseResults& r = ev.results(p.source.name, v, p.source.where);
       return figures::response_value(r.response, 0, p.node, figures::ResponseQuantity::kMajor) /
              c.units.length;

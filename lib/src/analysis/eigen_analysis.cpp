@@ -128,8 +128,10 @@ DampedModes damped_modes(const FeAssembler& assembler, double spin_speed, std::s
   }
   for (Eigen::Index j = 0; j < 2 * n; ++j) {
     // dgeev stores a complex pair as columns j (real part) and j + 1 (imaginary part), the
-    // eigenvalue with positive imaginary part first. Real eigenvalues (overdamped) are skipped.
-    if (!(wi[j] > 0.0)) continue;
+    // eigenvalue with positive imaginary part first. Real eigenvalues (overdamped) are skipped,
+    // and so are rounding-split double real ones (header).
+    constexpr double kRealPairTolerance = 1e-8;
+    if (!(wi[j] > kRealPairTolerance * std::hypot(wr[j], wi[j]))) continue;
     DampedMode mode;
     mode.eigenvalue = {wr[j], wi[j]};
     mode.whirl_frequency = wi[j];

@@ -51,8 +51,10 @@ struct DampedMode {
 };
 
 // The oscillatory modes at one spin speed, ascending in whirl frequency, backward before forward
-// where two frequencies agree to 1e-6 (overdamped real eigenvalue pairs are not modes of whirl
-// and are left out).
+// where two frequencies agree to 1e-6. Overdamped real eigenvalues are not modes of whirl and are
+// left out, and so is a "pair" whose imaginary part is below 1e-8 of its modulus: a double real
+// eigenvalue (critically damped) that rounding split into a complex pair, whose whirl frequency
+// is noise (it would otherwise rank as mode 1 with a log decrement ~1e14).
 struct DampedModes {
   double spin_speed = 0.0;  // [rad/s]
   EigenStatus status = EigenStatus::kOk;
