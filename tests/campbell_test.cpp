@@ -118,6 +118,60 @@ TEST(Campbell, ThesisCase2LosesStabilityOnceOnAnyMesh) {
   EXPECT_TRUE(relatively_near(onsets[1], rpm_to_rad_per_s(9832.85), 1e-5));
 }
 
+// Modes are followed from speed to speed by their shapes (MAC), not ranked by frequency: on a
+// stepped shaft with a gyroscopic disk on anisotropic bearings, the forward mode that starts at
+// ~40000 rpm rises with speed through a pair of nearly speed-independent modes at ~56000 rpm.
+// Followed, it keeps rising to ~60000 rpm at 60000 rpm spin and its whirl stays forward; ranked
+// by frequency, its slot would stop at ~56000 rpm and take over the flat mode's path.
+TEST(Campbell, ModesAreFollowedThroughFrequencyCrossings) {
+  Rotor rotor;
+  for (auto [length, diameter] : {std::pair{0.3, 0.06}, {0.6, 0.1}, {0.3, 0.06}}) {
+    Section s;
+    s.length = length;
+    s.outer_diameter = diameter;
+    s.area = circular_area(diameter, 0.0);
+    s.second_moment = circular_second_moment(diameter, 0.0);
+    s.material = {"steel", 2.1e11, 7850.0, 0.0};
+    rotor.sections.push_back(s);
+  }
+  Disk disk;
+  disk.node = 1;
+  disk.mass = 30.0;
+  disk.transverse_inertia = 0.3;
+  disk.polar_inertia = 0.55;
+  rotor.disks = {disk};
+  for (std::size_t node : {0u, 3u}) {
+    Bearing b;
+    b.node = node;
+    b.spin_speeds = {0.0};
+    BearingCoefficients k;
+    k.stiffness << 5e7, 0.0, 0.0, 8e7;
+    k.damping << 2e4, 0.0, 0.0, 2e4;
+    b.coefficients = {k};
+    rotor.bearings.push_back(b);
+  }
+  ASSERT_TRUE(validate(rotor).empty());
+  std::vector<double> speeds;
+  for (int i = 0; i < 60; ++i) speeds.push_back(rpm_to_rad_per_s(100.0 + i * 59900.0 / 59));
+  const CampbellDiagram d = campbell_diagram(rotor, {4, BeamTheory::kEulerBernoulli}, speeds, 8);
+  // The rising mode: the one that is highest at the last speed among those starting below 45000.
+  std::size_t rising = 99;
+  double highest = 0.0;
+  for (std::size_t m = 0; m < d.points.front().modes.size(); ++m)
+    if (rad_per_s_to_rpm(d.points.front().modes[m].whirl_frequency) < 45000.0 &&
+        d.points.back().modes[m].whirl_frequency > highest)
+      highest = d.points.back().modes[m].whirl_frequency, rising = m;
+  ASSERT_LT(rising, 8u);
+  EXPECT_GT(rad_per_s_to_rpm(highest), 58000.0);
+  for (std::size_t k = 1; k < d.points.size(); ++k) {
+    ASSERT_EQ(d.points[k].modes.size(), 8u);
+    EXPECT_GT(d.points[k].modes[rising].whirl_frequency,
+              d.points[k - 1].modes[rising].whirl_frequency)
+        << k;
+    EXPECT_EQ(d.points[k].modes[rising].whirl, 1) << k;
+  }
+}
+
 // [campbell] in a case file: campbell.csv has one row per speed and mode with the documented
 // columns, and summary.json carries the crossings and the stability verdict. Thesis test case 2's
 // full bearing coefficients (held constant over speed, as the thesis does) make the rotor

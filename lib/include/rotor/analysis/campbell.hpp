@@ -9,8 +9,10 @@
 namespace rotor {
 
 // A Campbell diagram: the damped modes of the finite element model (damped_modes()) over a range
-// of spin speeds. Mode k at a speed is the k-th lowest whirl frequency there (modes are ordered,
-// not tracked through veerings and crossings).
+// of spin speeds. Each speed keeps its lowest `modes` modes; mode k is the k-th lowest at the
+// first speed and is then followed from speed to speed by its shape (MAC, campbell.cpp), so that
+// it keeps its number through crossings of frequencies (a mode leaving the kept set hands its
+// number to the one entering).
 struct CampbellDiagram {
   std::vector<DampedModes> points;  // one per spin speed, in the order requested
 
@@ -18,7 +20,7 @@ struct CampbellDiagram {
   // grid speeds where omega_d - Omega changes sign, refined by regula falsi (Illinois) on fresh
   // eigen solves to 1e-10 relative in speed. These are the damped synchronous critical speeds.
   struct Crossing {
-    std::size_t mode = 0;     // 0-based mode number (ascending frequency)
+    std::size_t mode = 0;     // 0-based mode number (as followed, see above)
     double spin_speed = 0.0;  // [rad/s]
     int whirl = 0;            // of the mode at the crossing (+1 forward, -1 backward, 0)
     double log_decrement = 0.0;
