@@ -22,6 +22,7 @@ add_library(rotor_report STATIC
   figures/labels.cpp
   figures/rotor_drawing.cpp
   figures/response_chart.cpp
+  figures/campbell_chart.cpp
   figures/orbit_figure.cpp
   figures/shape_figure.cpp
   figures/bearing_figure.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "figures/campbell_chart.hpp"
 #include "figures/labels.hpp"
 #include "figures/orbit_figure.hpp"
 #include "figures/response_chart.hpp"
@@ -161,31 +162,7 @@ std::vector<StandardFigure> standard_figures(const Case& c,
     StandardFigure f;
     f.kind = StandardFigure::Kind::kCampbell;
     f.file.stem = "campbell";
-    plot::XYChart chart;
-    chart.x = {"Spin speed (rpm)"};
-    chart.y = {"Whirl frequency (rpm)"};
-    std::size_t modes = 0;
-    for (const DampedModes& p : results.campbell.points) modes = std::max(modes, p.modes.size());
-    for (std::size_t m = 0; m < modes; ++m) {
-      plot::Series s;
-      s.label = fmt::format("mode {}", m + 1);
-      for (const DampedModes& p : results.campbell.points) {
-        s.x.push_back(rad_per_s_to_rpm(p.spin_speed));
-        s.y.push_back(m < p.modes.size() ? rad_per_s_to_rpm(p.modes[m].whirl_frequency)
-                                         : std::nan(""));
-      }
-      chart.series.push_back(std::move(s));
-    }
-    plot::Series sync;
-    sync.label = "1× (synchronous)";
-    const double lo = rad_per_s_to_rpm(results.campbell.points.front().spin_speed);
-    const double hi = rad_per_s_to_rpm(results.campbell.points.back().spin_speed);
-    sync.x = {lo, hi};
-    sync.y = {lo, hi};
-    sync.colour = 6;
-    sync.dash = {5.0, 2.5};
-    chart.series.push_back(std::move(sync));
-    f.file.figure = std::move(chart);
+    f.file.figure = campbell_chart(results.campbell);
     f.caption =
         "Campbell diagram: damped whirl frequencies of the finite element model against "
         "spin speed, with the synchronous line.";

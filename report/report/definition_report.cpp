@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "figures/bearing_figure.hpp"
+#include "figures/campbell_chart.hpp"
 #include "figures/labels.hpp"
 #include "figures/orbit_figure.hpp"
 #include "figures/response_chart.hpp"
@@ -218,33 +219,7 @@ plot::Figure parameter_figure(const FigureSpec& f, Evaluator& ev) {
 
 plot::Figure campbell_figure(const FigureSpec& f, Evaluator& ev) {
   const CaseResults& r = ev.results(f.source->name, f.source->variant, f.source->where);
-  plot::XYChart chart;
-  chart.x = {"Spin speed (rpm)"};
-  chart.y = {"Whirl frequency (rpm)"};
-  std::size_t modes = 0;
-  for (const DampedModes& p : r.campbell.points) modes = std::max(modes, p.modes.size());
-  for (std::size_t m = 0; m < modes; ++m) {
-    plot::Series s;
-    s.label = fmt::format("mode {}", m + 1);
-    s.colour = static_cast<int>(m);
-    for (const DampedModes& p : r.campbell.points) {
-      s.x.push_back(rad_per_s_to_rpm(p.spin_speed));
-      s.y.push_back(m < p.modes.size() ? rad_per_s_to_rpm(p.modes[m].whirl_frequency) : kNaN);
-    }
-    chart.series.push_back(std::move(s));
-  }
-  if (!r.campbell.points.empty()) {
-    plot::Series sync;
-    sync.label = "1× (synchronous)";
-    const double lo = rad_per_s_to_rpm(r.campbell.points.front().spin_speed);
-    const double hi = rad_per_s_to_rpm(r.campbell.points.back().spin_speed);
-    sync.x = {lo, hi};
-    sync.y = {lo, hi};
-    sync.colour = 6;
-    sync.dash = {5.0, 2.5};
-    chart.series.push_back(std::move(sync));
-  }
-  return chart;
+  return figures::campbell_chart(r.campbell);
 }
 
 Built build_figure(const FigureSpec& f, Evaluator& ev, const figures::FigureSize& size) {

@@ -211,10 +211,10 @@ SolveStatus DynamicStiffnessAssembler::solve_unbalance(double spin_speed,
       w.forces[dof_index(w.system_node[b.node], Dof::kV)] = 0.0;
     }
   const SolveStatus status = z.solve_in_place(w.forces, rcond);
-  dofs.assign(dof_count(), 0.0);
+  dofs.resize(dof_count());
   if (status == SolveStatus::kSingular) return status;
-  // Back to every section node: span ends directly, chain interiors from the state at the
-  // chain's left end, s(z) = T(0 .. z) s(0).
+  // Back to every section node (each DOF is written once: span ends directly, chain interiors
+  // from the state at the chain's left end, s(z) = T(0 .. z) s(0)).
   for (std::size_t n = 0; n < w.spans.size(); ++n) {
     const Span& span = w.spans[n];
     for (std::size_t end = 0; end < 2; ++end)
