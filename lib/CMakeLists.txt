@@ -14,6 +14,7 @@ add_library(rotor_core STATIC
   src/numerics/symmetric_band_matrix.cpp
   src/numerics/element_shape.cpp
   src/numerics/transfer_matrix.cpp
+  src/numerics/chain_member.cpp
   src/numerics/fe_beam_element.cpp
   src/numerics/fe_assembly.cpp
   src/analysis/orbit.cpp

@@ -7,11 +7,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
+#include <utility>
 
 #include "rotor/case_results.hpp"
 #include "rotor/conventions.hpp"
 #include "rotor/io/campbell_file.hpp"
 #include "rotor/io/result_files.hpp"
+#include "support/test_rotors.hpp"
 #include "support/test_support.hpp"
 
 namespace rotor {
@@ -193,6 +196,124 @@ TEST(Campbell, CaseFileWritesCampbellCsvAndSummary) {
   const std::string summary = summary_json(c, r);
   EXPECT_NE(summary.find("\"synchronous_crossings\""), std::string::npos);
   EXPECT_NE(summary.find("\"unstable\": true"), std::string::npos);
+}
+
+// Friswell et al., Dynamics of Rotating Machinery, Example 5.9.5 (the peer review's ex595): a
+// 1.5 m x 50 mm steel shaft (E = 211 GPa, rho = 7810 kg/m^3), disks of 280 and 350 mm x 70 mm
+// (bore 50 mm) at 0.5 and 1.0 m, isotropic bearings of 1 MN/m and 3 kN s/m at the ends. Its
+// synchronous crossings from a 21-point grid must come out the same from a grid of only 0 and
+// 4000 rpm: there the isotropic pair at rest is degenerate and a wide bracket once handed the
+// backward crossing to the forward mode (836.1969 F twice in the review). 1e-8: the refinement's
+// 1e-10 with room for the two grids' different brackets. Against the review's FE values at 16
+// elements per section (831.3889 B, 836.1969 F, 2618.5438 B, 2984.1514 F rpm; ROSS's Euler model
+// agrees to 4e-8) within 1e-3: this test uses 4 elements per section to stay fast, and cubic
+// elements converge as h^4 (tests/eigen_analysis_test.cpp), ~1e-4 here.
+Rotor friswell_5_9(double kxy, double damping) {
+  Rotor rotor;
+  constexpr double kE = 211e9, kRho = 7810.0, kD = 0.05;
+  for (int i = 0; i < 3; ++i)
+    rotor.sections.push_back(rotor::testing::steel_section(0.5, kD, kE, kRho));
+  for (auto [node, diameter] : {std::pair<std::size_t, double>{1, 0.28}, {2, 0.35}}) {
+    const double w = 0.07;
+    const double m = kRho * kPi * w * (diameter * diameter - kD * kD) / 4.0;
+    const double ip = m * (diameter * diameter + kD * kD) / 8.0;
+    rotor.disks.push_back({node, m, ip / 2.0 + m * w * w / 12.0, ip, true, true, diameter, w});
+  }
+  for (std::size_t node : {std::size_t{0}, std::size_t{3}}) {
+    Bearing b;
+    b.node = node;
+    b.spin_speeds = {0.0};
+    b.coefficients.resize(1);
+    b.coefficients[0].stiffness << 1e6, kxy, 0.0, 1e6;
+    b.coefficients[0].damping = damping * Eigen::Matrix2d::Identity();
+    rotor.bearings.push_back(b);
+  }
+  return rotor;
+}
+
+// Example 5.9.4 (ex594) is the same rotor on undamped bearings with kxy = 0.5 MN/m, kyx = 0: at
+// rest its pairs are a defective (Jordan) pair, split by rounding only (review: 818.1671 B,
+// 838.0469 F, 2432.0210 B, 2825.8356 F rpm at 16 and 32 elements).
+void expect_grid_independent_crossings(const Rotor& rotor, const double (&expected_rpm)[4]) {
+  const double top = rpm_to_rad_per_s(4000.0);
+  std::vector<double> fine;
+  for (int k = 0; k <= 20; ++k) fine.push_back(top * k / 20.0);
+  const FeOptions fe{4, BeamTheory::kEulerBernoulli};
+  const CampbellDiagram reference = campbell_diagram(rotor, fe, fine, 4);
+  const CampbellDiagram coarse = campbell_diagram(rotor, fe, {0.0, top}, 4);
+  const int expected_whirl[4] = {-1, +1, -1, +1};
+  for (const CampbellDiagram* d : {&reference, &coarse}) {
+    EXPECT_TRUE(d->warning.empty()) << d->warning;
+    ASSERT_EQ(d->crossings.size(), 4u);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_TRUE(
+          relatively_near(rad_per_s_to_rpm(d->crossings[i].spin_speed), expected_rpm[i], 1e-3))
+          << i;
+      EXPECT_EQ(d->crossings[i].whirl, expected_whirl[i]) << i;
+      EXPECT_TRUE(
+          relatively_near(d->crossings[i].spin_speed, reference.crossings[i].spin_speed, 1e-8))
+          << i;
+    }
+  }
+}
+
+TEST(Campbell, CoarseGridGivesTheCrossingsOfAFineOne) {
+  expect_grid_independent_crossings(friswell_5_9(0.0, 3e3),
+                                    {831.3889, 836.1969, 2618.5438, 2984.1514});
+  expect_grid_independent_crossings(friswell_5_9(0.5e6, 0.0),
+                                    {818.1671, 838.0469, 2432.0210, 2825.8356});
+}
+
+// The same property on random rotors (seeded): 2 or 3 stepped sections, two bearings with random
+// direct stiffness, damping and a one-way cross-coupling, one or two gyroscopic disks. The
+// crossings from a 2-point grid equal those of an 11-point grid to 1e-8 (and none is repeated).
+TEST(Campbell, RandomRotorsGiveGridIndependentCrossings) {
+  std::mt19937_64 random(5951);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 8; ++trial) {
+    Rotor rotor;
+    const int sections = 2 + static_cast<int>(unit(random) * 2.0);
+    for (int i = 0; i < sections; ++i) {
+      const double length = 0.3 + 0.4 * unit(random), diameter = 0.04 + 0.03 * unit(random);
+      rotor.sections.push_back(rotor::testing::steel_section(length, diameter));
+    }
+    const int disks = 1 + static_cast<int>(unit(random) * 2.0);
+    for (int d = 0; d < disks; ++d) {
+      const double m = 5.0 + 30.0 * unit(random), r = 0.1 + 0.1 * unit(random);
+      rotor.disks.push_back({static_cast<std::size_t>(1 + d), m, m * r * r / 4.0, m * r * r / 2.0,
+                             true, true, 2 * r, 0.05});
+    }
+    for (std::size_t node : {std::size_t{0}, static_cast<std::size_t>(sections)}) {
+      Bearing b;
+      b.node = node;
+      b.spin_speeds = {0.0};
+      b.coefficients.resize(1);
+      const double k = std::pow(10.0, 6.0 + unit(random));
+      b.coefficients[0].stiffness << k, 0.3 * k * unit(random), 0.0, k * (0.8 + 0.4 * unit(random));
+      b.coefficients[0].damping = 2e3 * unit(random) * Eigen::Matrix2d::Identity();
+      rotor.bearings.push_back(b);
+    }
+    const double top = rpm_to_rad_per_s(6000.0);
+    std::vector<double> fine;
+    for (int k = 0; k <= 10; ++k) fine.push_back(top * k / 10.0);
+    const FeOptions fe{2, BeamTheory::kEulerBernoulli};
+    const CampbellDiagram reference = campbell_diagram(rotor, fe, fine, 4);
+    const CampbellDiagram coarse = campbell_diagram(rotor, fe, {0.0, top}, 4);
+    EXPECT_TRUE(reference.warning.empty()) << "trial " << trial;
+    EXPECT_TRUE(coarse.warning.empty()) << "trial " << trial;
+    ASSERT_EQ(coarse.crossings.size(), reference.crossings.size()) << "trial " << trial;
+    for (std::size_t i = 0; i < reference.crossings.size(); ++i) {
+      EXPECT_TRUE(
+          relatively_near(coarse.crossings[i].spin_speed, reference.crossings[i].spin_speed, 1e-8))
+          << "trial " << trial << ", crossing " << i;
+      EXPECT_EQ(coarse.crossings[i].whirl, reference.crossings[i].whirl) << "trial " << trial;
+      if (i > 0) {
+        EXPECT_GT(reference.crossings[i].spin_speed - reference.crossings[i - 1].spin_speed,
+                  1e-8 * reference.crossings[i].spin_speed)
+            << "trial " << trial << ": a crossing repeated";
+      }
+    }
+  }
 }
 
 }  // namespace

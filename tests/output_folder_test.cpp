@@ -1,7 +1,9 @@
 // The output folder (lib/include/rotor/io/output_folder.hpp) is all-or-nothing: whatever kills a
 // run, DIR/<name>/ is the old complete folder, the new complete one, or absent when there was
 // none; nothing is written outside DIR/<name>/ and its hidden staging folders, and the staging
-// folders a killed run leaves are cleared by the next one.
+// folders a killed run leaves are cleared by the next one (or by the run itself on SIGINT,
+// SIGTERM, SIGHUP). Only a folder rotor wrote (or an empty one) is replaced; anything else, and
+// an unusable --out, is refused with exit code 2 before any solving.
 #include "rotor/io/output_folder.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +12,9 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -61,6 +66,13 @@ class OutputFolderTest : public ::testing::Test {
                        environment, (root_ / "log.txt").string());
   }
 
+  // What the last runs printed (stdout and stderr); cleared by each call.
+  std::string log() const {
+    const std::string text = read_text((root_ / "log.txt").string());
+    fs::remove(root_ / "log.txt");
+    return text;
+  }
+
   // The names in DIR not starting with '.' (what a reader of DIR sees).
   std::vector<std::string> visible() const {
     std::vector<std::string> names;
@@ -100,6 +112,17 @@ class OutputFolderTest : public ::testing::Test {
 };
 
 bool killed(int status) { return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL; }
+bool exited(int status, int code) { return WIFEXITED(status) && WEXITSTATUS(status) == code; }
+
+// Field 22 of /proc/self/stat: this process's start time in clock ticks after boot.
+unsigned long long own_start_time() {
+  std::ifstream in("/proc/self/stat");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(text.substr(text.rfind(')') + 1));
+  std::string field;
+  for (int k = 3; k <= 22; ++k) fields >> field;
+  return std::stoull(field);
+}
 
 TEST_F(OutputFolderTest, AnUninterruptedRunLeavesOnlyTheFolder) {
   ASSERT_EQ(run("old"), 0) << read_text((root_ / "log.txt").string());
@@ -182,8 +205,11 @@ TEST_F(OutputFolderTest, NeverReplacesAFileOrALink) {
   fs::create_directories(root_ / "elsewhere");
   write_text((root_ / "elsewhere" / "keep.txt").string(), "keep");
   fs::create_directory_symlink(root_ / "elsewhere", out_ / "k");
+  log();
   const int status = run("new");
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status;  // an I/O failure
+  EXPECT_TRUE(exited(status, 2)) << status;  // the command line asks for something not rotor's
+  EXPECT_EQ(log(), "rotor: error: '" + (out_ / "k").string() +
+                       "' exists and is not a folder; remove it or choose another --out\n");
   EXPECT_TRUE(fs::is_symlink(out_ / "k"));
   EXPECT_EQ(read_text((root_ / "elsewhere" / "keep.txt").string()), "keep");
   EXPECT_FALSE(fs::exists(root_ / "elsewhere" / "summary.json"));
@@ -200,7 +226,170 @@ TEST_F(OutputFolderTest, WritesOnlyInsideItsFolder) {
   for (const auto& entry : fs::recursive_directory_iterator(root_))
     if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), root_));
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<fs::path>{"out/k/a.txt", "out/k/sub/b.txt"}));
+  EXPECT_EQ(files,
+            (std::vector<fs::path>{"out/k/.rotor-output", "out/k/a.txt", "out/k/sub/b.txt"}));
+  EXPECT_EQ(read_text((out_ / "k" / ".rotor-output").string()), "rotor output folder\n");
+}
+
+// An --out that is a symbolic link to a folder is written through (the link is DIR, not
+// DIR/<name>), including the sync of DIR after the rename.
+TEST_F(OutputFolderTest, WritesThroughAnOutThatIsALinkToAFolder) {
+  fs::create_directories(root_ / "real");
+  fs::create_directory_symlink(root_ / "real", out_);
+  ASSERT_EQ(run("new"), 0) << log();
+  EXPECT_TRUE(fs::is_symlink(out_));
+  EXPECT_TRUE(fs::exists(root_ / "real" / "k" / "summary.json"));
+  EXPECT_EQ(complete_folder_title(50), "new");
+}
+
+// Item 2 of the reliability issue: a folder of the case's name that rotor did not write (no
+// marker file) is the user's: refused with exit code 2 before any solving, nothing deleted or
+// written (before the fix it was replaced and deleted, exit 0). A marker with other contents is
+// no marker.
+TEST_F(OutputFolderTest, RefusesAFolderItDidNotWrite) {
+  for (const char* marker : {"", "something else\n"}) {
+    fs::remove_all(out_);
+    fs::create_directories(out_ / "k");
+    write_text((out_ / "k" / "notes.txt").string(), "mine");
+    if (*marker) write_text((out_ / "k" / ".rotor-output").string(), marker);
+    log();
+    EXPECT_TRUE(exited(run("new"), 2)) << marker;
+    EXPECT_EQ(log(), "rotor: error: '" + (out_ / "k").string() +
+                         "' is a folder rotor did not write (it has no .rotor-output file), so it "
+                         "is left as it is; choose another --out or another name\n")
+        << marker;
+    EXPECT_EQ(read_text((out_ / "k" / "notes.txt").string()), "mine") << marker;
+    EXPECT_FALSE(fs::exists(out_ / "k" / "summary.json")) << marker;
+    EXPECT_TRUE(staging().empty()) << marker;
+  }
+}
+
+// An empty folder of the case's name holds nothing to lose: it is replaced (docs: README).
+TEST_F(OutputFolderTest, ReplacesAnEmptyFolder) {
+  fs::create_directories(out_ / "k");
+  ASSERT_EQ(run("new"), 0) << log();
+  EXPECT_EQ(complete_folder_title(50), "new");
+  EXPECT_TRUE(staging().empty());
+}
+
+// Item 16: --out "" and an --out that is a file (or lies below one) are bad command lines,
+// exit code 2, found before solving: the case below has 1 000 000 speeds, so a check after the
+// solve would take seconds and fail with exit code 1 (the catalogue has the `run` entries;
+// these are `plot`, `report` of a case and `report` of a definition).
+TEST_F(OutputFolderTest, ChecksTheOutputLocationBeforeSolving) {
+  const fs::path file = root_ / "k.toml";
+  write_text(file.string(), case_text("new", 1000000));
+  const std::string thesis = std::string(ROTOR_SOURCE_DIR) + "/cases/thesis";
+  struct Attempt {
+    std::vector<std::string> arguments;
+    std::string message;
+  };
+  const std::string f = file.string();
+  const std::vector<Attempt> attempts = {
+      {{"plot", f, "--out", ""}, "--out is empty: give the folder to write into (default: out)"},
+      {{"report", f, "--out", f}, "--out '" + f + "' is not a folder"},
+      {{"plot", f, "--out", f + "/sub"}, "--out '" + f + "/sub': '" + f + "' is not a folder"},
+      {{"report", thesis, "--out", f}, "--out '" + f + "' is not a folder"},
+  };
+  log();
+  for (const Attempt& a : attempts) {
+    EXPECT_TRUE(
+        exited(run_program(ROTOR_EXECUTABLE, a.arguments, {}, (root_ / "log.txt").string()), 2))
+        << a.arguments[0];
+    EXPECT_EQ(log(), "rotor: error: " + a.message + "\n") << a.arguments[0];
+  }
+  EXPECT_FALSE(fs::exists(out_));
+}
+
+// Item 15: a concurrent run of the same case that puts DIR/k in place between this run's check
+// and its rename (the test hook does it, deterministically) no longer makes this run fail with
+// "Directory not empty": the rename is retried as a swap, and this run's folder stays.
+TEST_F(OutputFolderTest, ARivalRunPlacingTheFolderFirstIsReplaced) {
+  for (bool earlier : {false, true}) {
+    fs::remove_all(out_);
+    if (earlier) {
+      ASSERT_EQ(run("old"), 0);
+    }
+    log();
+    EXPECT_EQ(run("new", {"ROTOR_TEST_RIVAL_AT=rotor"}), 0) << log();
+    EXPECT_EQ(complete_folder_title(50), "new") << earlier;
+    EXPECT_FALSE(fs::exists(out_ / "k" / "rival.txt")) << earlier;
+    EXPECT_EQ(visible(), std::vector<std::string>{"k"}) << earlier;
+    EXPECT_TRUE(staging().empty()) << earlier;
+  }
+}
+
+// The check is made again at commit: a folder that is not rotor's appearing there meanwhile (in
+// place of nothing, or of the earlier rotor folder) is refused and kept as it is.
+TEST_F(OutputFolderTest, AForeignFolderAppearingBeforeTheRenameIsKept) {
+  for (bool earlier : {false, true}) {
+    fs::remove_all(out_);
+    if (earlier) {
+      ASSERT_EQ(run("old"), 0);
+    }
+    log();
+    EXPECT_TRUE(exited(run("new", {"ROTOR_TEST_RIVAL_AT=user"}), 2)) << earlier;
+    EXPECT_EQ(log(), "rotor: error: '" + (out_ / "k").string() +
+                         "' is a folder rotor did not write (it has no .rotor-output file), so it "
+                         "is left as it is; choose another --out or another name\n")
+        << earlier;
+    EXPECT_EQ(read_text((out_ / "k" / "rival.txt").string()), "rival\n") << earlier;
+    EXPECT_FALSE(fs::exists(out_ / "k" / "summary.json")) << earlier;
+    EXPECT_TRUE(staging().empty()) << earlier;
+  }
+}
+
+// Item 20: SIGTERM, SIGINT and SIGHUP while the staging folder is being written remove it, keep
+// the earlier folder, and still end the process by that signal (before the fix the staging
+// folder stayed until the next run).
+TEST_F(OutputFolderTest, SignalsRemoveTheStagingFolder) {
+  ASSERT_EQ(run("old"), 0);
+  for (const auto& [name, number] : std::vector<std::pair<std::string, int>>{
+           {"TERM", SIGTERM}, {"INT", SIGINT}, {"HUP", SIGHUP}}) {
+    const int status = run("new", {"ROTOR_TEST_KILL_AT=write", "ROTOR_TEST_KILL_SIGNAL=" + name});
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == number) << name << " " << status;
+    EXPECT_TRUE(staging().empty()) << name;
+    EXPECT_EQ(complete_folder_title(50), "old") << name;
+  }
+}
+
+// Item 20: a staging folder whose pid now belongs to another, live process (here the test's own
+// pid, with another start time) is stale and removed; one of a live run (right pid and start
+// time) is left alone. Before the fix the first was kept forever.
+TEST_F(OutputFolderTest, AStagingFolderOfAReusedPidIsRemoved) {
+  fs::create_directories(out_);
+  const std::string pid = std::to_string(getpid());
+  const std::string start = std::to_string(own_start_time());
+  const fs::path reused = out_ / (".k.staging-" + pid + "-" + start + "1-0123abcd");
+  const fs::path live = out_ / (".k.staging-" + pid + "-" + start + "-0123abcd");
+  for (const fs::path& p : {reused, live}) {
+    fs::create_directories(p);
+    write_text((p / "response.csv").string(), "partial");
+  }
+  ASSERT_EQ(run("new"), 0) << log();
+  EXPECT_FALSE(fs::exists(reused));
+  EXPECT_TRUE(fs::exists(live / "response.csv"));
+}
+
+// Item 23: a write error says why. The file size limit (ulimit -f, SIGXFSZ ignored) makes the
+// write of response.csv fail with EFBIG as a full disk fails with ENOSPC: the message has the
+// reason, the earlier folder is intact and no staging folder is left.
+TEST_F(OutputFolderTest, AWriteErrorSaysWhy) {
+  ASSERT_EQ(run("old"), 0);
+  const fs::path file = root_ / "k.toml";
+  write_text(file.string(), case_text("new", 50));
+  log();
+  const int status =
+      run_program("/bin/sh",
+                  {"-c", "ulimit -f 8; trap '' XFSZ; exec \"$0\" \"$@\"", ROTOR_EXECUTABLE, "run",
+                   file.string(), "--out", out_.string(), "-q"},
+                  {}, (root_ / "log.txt").string());
+  EXPECT_TRUE(exited(status, 1)) << status;
+  const std::string message = log();
+  EXPECT_EQ(message.rfind("rotor: error: cannot write '", 0), 0u) << message;
+  EXPECT_NE(message.find("/response.csv': File too large\n"), std::string::npos) << message;
+  EXPECT_EQ(complete_folder_title(50), "old");
+  EXPECT_TRUE(staging().empty());
 }
 
 }  // namespace

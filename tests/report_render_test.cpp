@@ -121,5 +121,90 @@ TEST(DefinitionReport, TableDifferencesAreComputedFromTheRow) {
   EXPECT_NEAR(std::stod(row[3].text), expected, 0.006);  // printed to 0.01 %
 }
 
+TEST(EscapeHtml, EscapesAsMustacheDoes) {
+  EXPECT_EQ(escape_html("<a href=\"x\">'&'</a>"),
+            "&lt;a href=&quot;x&quot;&gt;&apos;&amp;&apos;&lt;/a&gt;");
+  EXPECT_EQ(escape_html("Rotor — 25 in\tline\nnext"), "Rotor — 25 in\tline\nnext");
+}
+
+// Control characters (reliability review F19): \u0000 \u0001 \u001b \u007f and C1 U+0085,
+// U+009B from a case or definition string. A NUL is a parse error in HTML.
+const std::string kControls =
+    std::string("t") + '\0' + "i\x01" + "t\x1b" + "l\x7f" + "e\xC2\x85" + "!\xC2\x9B";
+const std::string kReplaced =
+    "t\xEF\xBF\xBD"
+    "i\xEF\xBF\xBD"
+    "t\xEF\xBF\xBD"
+    "l\xEF\xBF\xBD"
+    "e\xEF\xBF\xBD"
+    "!\xEF\xBF\xBD";
+
+// Any control character but the tab and line breaks that are whitespace in HTML and Markdown.
+bool has_control_character(const std::string& s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7f) return true;
+    if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
+        static_cast<unsigned char>(s[i + 1]) <= 0x9F)
+      return true;
+  }
+  return false;
+}
+
+TEST(EscapeHtml, ControlCharactersBecomeReplacementCharacters) {
+  EXPECT_EQ(escape_html(kControls), kReplaced);
+}
+
+TEST(RenderDocument, NoControlCharacterReachesEitherFormat) {
+  Document doc;
+  doc.title = kControls;
+  doc.subtitle = kControls;
+  doc.facts = {{kControls, kControls}};
+  ReportSection section{"s", kControls, {prose_block("Prose " + kControls)}};
+  Table t;
+  t.id = "t";
+  t.caption = kControls;
+  t.header = {kControls};
+  t.rows = {{text_cell(kControls)}};
+  t.note = kControls;
+  section.blocks.push_back(table_block(t));
+  Figure f;
+  f.id = "f";
+  f.caption = kControls;
+  f.note = kControls;
+  f.assumption = kControls;
+  f.pending = kControls;
+  section.blocks.push_back(figure_block(f));
+  doc.sections.push_back(section);
+  const std::string html = render_html(doc);
+  const std::string md = render_markdown(doc);
+  EXPECT_FALSE(has_control_character(html));
+  EXPECT_FALSE(has_control_character(md));
+  EXPECT_TRUE(contains(html, "<title>" + kReplaced + "</title>"));
+  EXPECT_TRUE(contains(md, "# " + kReplaced + "\n"));
+}
+
+// Definition prose (F6): report.md dropped nothing of it; it must show what report.html shows.
+TEST(RenderDocument, MarkdownProseHasNoRawHtmlOrScriptLinks) {
+  Document doc;
+  doc.title = "t";
+  ReportSection section{"s", "S", {}};
+  for (const char* prose :
+       {"<script>alert(1)</script>\n\nAfter.", "An <img src=x onerror=alert(1)>.",
+        "<iframe src=\"https://example.com/\"></iframe>", "<style>body{display:none}</style>",
+        "[x](javascript:alert(1))", "<a href=\"javascript:alert(1)\">x</a>"})
+    section.blocks.push_back(prose_block(prose));
+  doc.sections.push_back(section);
+  const std::string md = render_markdown(doc);
+  const std::string html = render_html(doc);
+  const std::string body = html.substr(html.find("<main>"));  // past the template's own <style>
+  for (const char* bad : {"<script", "onerror", "<iframe", "<style", "javascript:"}) {
+    EXPECT_FALSE(contains(md, bad)) << bad;
+    EXPECT_FALSE(contains(body, bad)) << bad;
+  }
+  EXPECT_FALSE(contains(md, "<a href"));  // the link's text stays, as in the HTML
+  EXPECT_TRUE(contains(body, "<p><a href=\"\">x</a></p>"));
+}
+
 }  // namespace
 }  // namespace rotor::report

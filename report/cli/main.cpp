@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
       "rotor - steady-state unbalance response, whirl orbits and critical speeds of flexible "
       "rotors in fluid-film bearings (exact dynamic stiffness method, C. B. Thomas 1974).\n\n"
       "Exit codes: 0 success, 1 other failure, 2 bad input (case file, report definition or "
-      "command line), 3 numerical failure (results written, some points singular).",
+      "command line, including an --out that is not a folder and an OUT/<name> that rotor did "
+      "not write: only folders holding its .rotor-output marker, or empty ones, are replaced), 3 "
+      "numerical failure (results written, some points singular).",
       "rotor"};
   app.set_version_flag("--version", fmt::format("rotor {}", rotor::program_version()));
   app.require_subcommand(1);

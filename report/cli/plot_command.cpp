@@ -4,6 +4,7 @@
 #include "exit_codes.hpp"
 #include "figures/figure_file.hpp"
 #include "figures/standard_figures.hpp"
+#include "result_warnings.hpp"
 #include "rotor/case_results.hpp"
 #include "rotor/io/case_file.hpp"
 #include "rotor/io/output_folder.hpp"
@@ -19,6 +20,7 @@ struct PlotOptions {
 
 int plot(const PlotOptions& options) {
   const Case c = load_case(options.case_path);
+  OutputFolder::check_location(options.common.out_dir, c.name);  // a bad --out costs no solve
   const CaseResults results = run_case(c);
   const CriticalSpeeds critical = figures::case_critical_speeds(c);
   const std::vector<figures::StandardFigure> standard =
@@ -26,15 +28,14 @@ int plot(const PlotOptions& options) {
   // The folder holds the run's result files too: every command that writes OUT/<name>/ writes a
   // complete, consistent folder (run: results; plot: results + figures; report: + the report).
   OutputFolder folder(options.common.out_dir, c.name);
-  if (!c.sweep_rpm.empty()) folder.write("response.csv", response_csv(c, results));
-  folder.write("summary.json", summary_json(c, results));
+  write_result_files(c, results, folder);
   for (const figures::StandardFigure& f : standard)
     figures::write_figure(f.file, folder.staging() / "figures");
   folder.commit();
   if (!options.common.quiet)
     fmt::print("{}: {} figures (PNG and SVG) -> {}\n", c.name, standard.size(),
                (folder.final_path() / "figures").string());
-  return results.response.singular_count() > 0 ? kNumericalFailure : kSuccess;
+  return warn_about_results(c, results);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "report/definition_report.hpp"
 #include "report/design_report.hpp"
 #include "report/render.hpp"
+#include "result_warnings.hpp"
 #include "rotor/case_results.hpp"
 #include "rotor/io/case_file.hpp"
 #include "rotor/io/output_folder.hpp"
@@ -35,6 +36,7 @@ void write_report(const OutputFolder& folder, const report::BuiltReport& built) 
 
 int definition_report(const std::string& path, const CommonOptions& common) {
   const report::ReportDefinition definition = report::load_report_definition(path);
+  OutputFolder::check_location(common.out_dir, definition.name);  // a bad --out costs no solve
   report::Evaluator evaluator(fs::path(path).parent_path());
   // Every bad reference fails here, before any solve (a typo in the last figure should not cost
   // a whole report's computation).
@@ -46,23 +48,32 @@ int definition_report(const std::string& path, const CommonOptions& common) {
   if (!common.quiet)
     fmt::print("{}: {} figures -> {}\n", definition.name, built.figures.size(),
                (folder.final_path() / "report.html").string());
+  if (const std::size_t singular = evaluator.singular_speeds(); singular > 0) {
+    fmt::print(stderr,
+               "rotor: warning: {} speed{} in the report's sweeps {} singular (the system matrix "
+               "could not be solved there: an undamped rotor exactly at a critical speed, or a "
+               "numerically singular model); they are gaps in the curves and \"–\" in the "
+               "tables\n",
+               singular, singular == 1 ? "" : "s", singular == 1 ? "is" : "are");
+    return kNumericalFailure;
+  }
   return kSuccess;
 }
 
 int design_report(const SourceText& source, const CommonOptions& common) {
   const Case c = parse_case(source.text, source.path);
+  OutputFolder::check_location(common.out_dir, c.name);  // a bad --out costs no solve
   const CaseResults results = run_case(c);
   const report::BuiltReport built =
       report::build_design_report(c, results, report::content_hash(source.text));
   OutputFolder folder(common.out_dir, c.name);
-  if (!c.sweep_rpm.empty()) folder.write("response.csv", response_csv(c, results));
-  folder.write("summary.json", summary_json(c, results));
+  write_result_files(c, results, folder);
   write_report(folder, built);
   folder.commit();
   if (!common.quiet)
     fmt::print("{}: design report, {} figures -> {}\n", c.name, built.figures.size(),
                (folder.final_path() / "report.html").string());
-  return results.response.singular_count() > 0 ? kNumericalFailure : kSuccess;
+  return warn_about_results(c, results);
 }
 
 int report(const ReportOptions& options) {

@@ -1,13 +1,17 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "progress.hpp"
+#include "result_warnings.hpp"
 #include "rotor/case_results.hpp"
 #include "rotor/conventions.hpp"
-#include "rotor/io/campbell_file.hpp"
 #include "rotor/io/case_file.hpp"
-#include "rotor/io/critical_speed_files.hpp"
 #include "rotor/io/output_folder.hpp"
 #include "rotor/io/result_files.hpp"
 
@@ -35,7 +39,9 @@ void print_summary(const Case& c, const CaseResults& results, const std::string&
     const CriticalSpeeds& cs = *results.critical_speeds;
     fmt::print("  {} critical speed{} below {:.0f} rpm{}\n", cs.count_below_limit,
                cs.count_below_limit == 1 ? "" : "s", rad_per_s_to_rpm(cs.search_limit),
-               cs.status == CriticalSpeedStatus::kOk ? "" : " (fewer than asked for)");
+               cs.status == CriticalSpeedStatus::kCountNotReached ? " (fewer than asked for)"
+               : cs.status == CriticalSpeedStatus::kUncertain     ? " (uncertain, see below)"
+                                                                  : "");
     if (!cs.spin_speeds.empty())
       fmt::print("  {:>6}  {:>14}  {}\n", "mode", "critical rpm", "shape");
     for (std::size_t k = 0; k < cs.spin_speeds.size(); ++k)
@@ -46,41 +52,17 @@ void print_summary(const Case& c, const CaseResults& results, const std::string&
 
 int run(const RunOptions& options) {
   const Case c = load_case(options.case_path);
+  OutputFolder::check_location(options.common.out_dir, c.name);  // a bad --out costs no solve
   CaseResults results;
   {
     TerminalProgress progress("sweep", "speeds", options.common.quiet);
     results = run_case(c, progress.callback());
   }
   OutputFolder folder(options.common.out_dir, c.name);
-  if (!c.sweep_rpm.empty())
-    folder.write_streamed("response.csv",
-                          [&](const TextSink& sink) { write_response_csv(c, results, sink); });
-  if (!c.campbell_rpm.empty()) folder.write("campbell.csv", campbell_csv(c, results));
-  if (has_critical_speed_map(results))
-    folder.write("critical_speed_map.csv", critical_speed_map_csv(c, results));
-  if (has_shapes(results)) folder.write("shapes.csv", shapes_csv(c, results));
-  folder.write("summary.json", summary_json(c, results));
+  write_result_files(c, results, folder);
   folder.commit();
   if (!options.common.quiet) print_summary(c, results, folder.final_path().string());
-  // An unstable mode is a finding about the rotor, not a failure of the run: warn, exit 0.
-  for (const CampbellDiagram::InstabilityOnset& u : results.campbell.instabilities)
-    fmt::print(stderr,
-               "rotor: warning: mode {} is unstable (negative log decrement) from {:.1f} rpm, "
-               "whirling {} at {:.1f} rpm; see campbell.csv and summary.json\n",
-               u.mode + 1, rad_per_s_to_rpm(u.spin_speed),
-               u.whirl > 0   ? "forward"
-               : u.whirl < 0 ? "backward"
-                             : "planar",
-               rad_per_s_to_rpm(u.whirl_frequency));
-  const std::size_t singular = results.response.singular_count();
-  if (singular > 0) {
-    fmt::print(stderr,
-               "rotor: warning: {} of {} speeds are singular (an undamped system driven exactly "
-               "at a critical speed); their rows in response.csv are empty, see summary.json\n",
-               singular, c.sweep_rpm.size());
-    return kNumericalFailure;
-  }
-  return kSuccess;
+  return warn_about_results(c, results);
 }
 
 }  // namespace

@@ -38,6 +38,26 @@ std::vector<double> distinct_peak_speeds(const CaseResults& results) {
   return distinct;
 }
 
+std::vector<std::size_t> bode_stations(const Case& c) {
+  if (c.stations.size() <= kMaxBodeFigures) return c.stations;
+  std::vector<std::size_t> candidates;
+  for (std::size_t node : c.stations) {
+    const bool bearing = std::any_of(c.rotor.bearings.begin(), c.rotor.bearings.end(),
+                                     [&](const Bearing& b) { return b.node == node; });
+    const bool disk = std::any_of(c.rotor.disks.begin(), c.rotor.disks.end(),
+                                  [&](const Disk& d) { return d.node == node; });
+    if (bearing || disk) candidates.push_back(node);
+  }
+  if (candidates.empty()) candidates = c.stations;
+  std::sort(candidates.begin(), candidates.end());
+  if (candidates.size() <= kMaxBodeFigures) return candidates;
+  std::vector<std::size_t> chosen;
+  const std::size_t last = candidates.size() - 1;
+  for (std::size_t i = 0; i < kMaxBodeFigures; ++i)
+    chosen.push_back(candidates[(i * last + (kMaxBodeFigures - 1) / 2) / (kMaxBodeFigures - 1)]);
+  return chosen;
+}
+
 CriticalSpeeds case_critical_speeds(const Case& c) {
   if (c.one_mass) return {};
   CriticalSpeedRequest request;
@@ -68,7 +88,7 @@ std::vector<StandardFigure> standard_figures(const Case& c,
     out.push_back(std::move(f));
   }
   if (!results.response.spin_speeds.empty()) {
-    for (std::size_t node : c.stations) {
+    for (std::size_t node : bode_stations(c)) {
       StandardFigure f;
       f.kind = StandardFigure::Kind::kResponse;
       f.file.stem = fmt::format("response-node{}", node + 1);

@@ -28,6 +28,16 @@ std::vector<double> distinct_peak_speeds(const CaseResults& results);
 // case.
 CriticalSpeeds case_critical_speeds(const Case& c);
 
+// At most this many Bode figures per case (README "Limits"): a rotor of 1001 stations would
+// otherwise draw 1001 of them.
+inline constexpr std::size_t kMaxBodeFigures = 20;
+
+// The stations (user nodes, 0-based, ascending) that get a Bode figure: every station of
+// c.stations when there are at most kMaxBodeFigures; otherwise the stations at a bearing or a
+// disk (every station when none is), thinned to kMaxBodeFigures evenly spread over them, first
+// and last kept.
+std::vector<std::size_t> bode_stations(const Case& c);
+
 std::vector<StandardFigure> standard_figures(const Case& c,
                                              const CaseResults& results,
                                              const CriticalSpeeds& critical);

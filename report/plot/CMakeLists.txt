@@ -4,6 +4,7 @@ add_library(rotor_plot STATIC
   src/axis.cpp
   src/cairo_canvas.cpp
   src/canvas.cpp
+  src/control_characters.cpp
   src/figure.cpp
   src/legend.cpp
   src/markup.cpp

@@ -98,6 +98,7 @@ SweepSpec read_range(const toml::node& node,
     s.log = *spacing == "log";
   }
   if (s.log && s.from_rpm <= 0.0) r.fail("from", "must be > 0 for a log spacing");
+  r.require_ascending(s.speeds_rpm(), "values", "");  // speeds, or support stiffnesses
   return s;
 }
 

@@ -67,15 +67,16 @@ plot::Figure response_figure(const FigureSpec& f, Evaluator& ev) {
   for (const CurveSpec& spec : f.curves) {
     const Case& c = ev.variant_case(spec.source.name, spec.source.variant, spec.source.where);
     check_node_reference(c, spec.node, spec.node_key);
-    const CaseResults& r = ev.results(spec.source.name, spec.source.variant, spec.source.where);
-    if (r.response.spin_speeds.empty())
+    const UnbalanceResponse& r =
+        ev.response(spec.source.name, spec.source.variant, spec.node, spec.source.where);
+    if (r.spin_speeds.empty())
       report_input_error(spec.source.where,
                          fmt::format("case '{}' has no [sweep]; give the curve a sweep", c.name));
     unit = std::string(c.units.length_name());
     figures::ResponseCurve curve;
     curve.label = spec.label;
-    curve.response = &r.response;
-    curve.node = spec.node;
+    curve.response = &r;
+    curve.node = 0;  // the evaluator's response of spec.node alone
     curve.quantity = spec.quantity;
     curve.scale = f.y_scale / c.units.length;
     curve.colour = spec.colour;
@@ -218,8 +219,7 @@ plot::Figure parameter_figure(const FigureSpec& f, Evaluator& ev) {
 }
 
 plot::Figure campbell_figure(const FigureSpec& f, Evaluator& ev) {
-  const CaseResults& r = ev.results(f.source->name, f.source->variant, f.source->where);
-  return figures::campbell_chart(r.campbell);
+  return figures::campbell_chart(ev.campbell(f.source->name, f.source->variant, f.source->where));
 }
 
 Built build_figure(const FigureSpec& f, Evaluator& ev, const figures::FigureSize& size) {
@@ -249,6 +249,13 @@ Built build_figure(const FigureSpec& f, Evaluator& ev, const figures::FigureSize
 
 // ---- tables ----
 
+// The variant a major_at cell solves: the cell's case at the one speed of the cell.
+CaseVariant major_at_variant(const Probe& p) {
+  CaseVariant v = p.source.variant;
+  v.sweep = SweepSpec{p.speed_rpm, p.speed_rpm, 1, false};
+  return v;
+}
+
 double probe_value(const Probe& p, Evaluator& ev) {
   switch (p.quantity) {
     case Probe::Quantity::kCriticalSpeed:
@@ -256,20 +263,18 @@ double probe_value(const Probe& p, Evaluator& ev) {
     case Probe::Quantity::kPeakSpeed: {
       const Case& c = ev.variant_case(p.source.name, p.source.variant, p.source.where);
       check_node_reference(c, p.node, p.node_key);
-      const CaseResults& r = ev.results(p.source.name, p.source.variant, p.source.where);
       int seen = 0;
-      for (const ResponsePeak& peak : r.peaks)
-        if (peak.node == p.node && ++seen == p.index) return rad_per_s_to_rpm(peak.spin_speed);
+      for (const ResponsePeak& peak :
+           ev.peaks(p.source.name, p.source.variant, p.node, p.source.where))
+        if (++seen == p.index) return rad_per_s_to_rpm(peak.spin_speed);
       return kNaN;
     }
     case Probe::Quantity::kMajorAt: {
-      CaseVariant v = p.source.variant;
-      v.sweep = SweepSpec{p.speed_rpm, p.speed_rpm, 1, false};
+      const CaseVariant v = major_at_variant(p);
       const Case& c = ev.variant_case(p.source.name, v, p.source.where);
       check_node_reference(c, p.node, p.node_key);
-      const CaseResults& r = ev.results(p.source.name, v, p.source.where);
-      return figures::response_value(r.response, 0, p.node, figures::ResponseQuantity::kMajor) /
-             c.units.length;
+      const UnbalanceResponse& r = ev.response(p.source.name, v, p.node, p.source.where);
+      return figures::response_value(r, 0, 0, figures::ResponseQuantity::kMajor) / c.units.length;
     }
   }
   return kNaN;
@@ -328,9 +333,48 @@ Table build_table(const TableSpec& spec, Evaluator& ev) {
   return t;
 }
 
+// Registers with `ev` what every figure and table of `definition` reads of its variants' results
+// (Evaluator::need), so that each variant is solved once, with just that: the response at the
+// nodes of curves and major_at cells, peaks at the nodes of peak cells, Campbell diagrams.
+void register_result_needs(const ReportDefinition& definition, Evaluator& ev) {
+  for (const SectionSpec& section : definition.sections)
+    for (const auto& item : section.items) {
+      if (const TableSpec* t = std::get_if<TableSpec>(&item)) {
+        for (const auto& row : t->rows)
+          for (const CellSpec& cell : row) {
+            const Probe* p = std::get_if<Probe>(&cell);
+            if (!p || p->quantity == Probe::Quantity::kCriticalSpeed) continue;
+            ResultNeeds needs;
+            if (p->quantity == Probe::Quantity::kPeakSpeed) {
+              needs.peak_nodes.insert(p->node);
+              ev.need(p->source.name, p->source.variant, needs, p->source.where);
+            } else {
+              needs.response_nodes.insert(p->node);
+              ev.need(p->source.name, major_at_variant(*p), needs, p->source.where);
+            }
+          }
+        continue;
+      }
+      const FigureSpec& f = std::get<FigureSpec>(item);
+      if (!f.pending.empty()) continue;  // not drawn
+      if (f.kind == FigureKind::kResponse) {
+        for (const CurveSpec& curve : f.curves) {
+          ResultNeeds needs;
+          needs.response_nodes.insert(curve.node);
+          ev.need(curve.source.name, curve.source.variant, needs, curve.source.where);
+        }
+      } else if (f.kind == FigureKind::kCampbell && f.source) {
+        ResultNeeds needs;
+        needs.campbell = true;
+        ev.need(f.source->name, f.source->variant, needs, f.source->where);
+      }
+    }
+}
+
 }  // namespace
 
 BuiltReport build_definition_report(const ReportDefinition& definition, Evaluator& ev) {
+  register_result_needs(definition, ev);
   BuiltReport out;
   Document& doc = out.document;
   doc.title = definition.title;

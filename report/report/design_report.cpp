@@ -139,7 +139,7 @@ NodeDisplacementFunction displacement_function(const Case& c) {
 
 Table peak_table(const Case& c, const CaseResults& r) {
   Table t;
-  t.id = "peaks";
+  t.id = "peak-table";  // the section is "peaks"; HTML ids are unique
   t.caption = "Response peaks: amplification factor (half-power bandwidth) and separation margin";
   t.header = {"Node",     "Peak (rpm)",      fmt::format("Major ({})", c.units.length_name()),
               "N1 (rpm)", "N2 (rpm)",        "AF",
@@ -230,6 +230,8 @@ BuiltReport build_design_report(const Case& c,
     cs.set("conservative", is_conservative(c.rotor));
     cs.set("count", fmt::format("{}", critical.count_below_limit));
     cs.set("limit", fmt::format("{:.0f}", rad_per_s_to_rpm(critical.search_limit)));
+    cs.set("uncertain", critical.status == CriticalSpeedStatus::kUncertain);
+    cs.set("note", critical.note);
     ReportSection section{"critical-speeds",
                           "Critical speeds",
                           {prose_block(render_prose("prose/design_critical.md", cs))}};
@@ -279,7 +281,8 @@ BuiltReport build_design_report(const Case& c,
   }
   std::vector<Block> campbell = blocks_of(figures::StandardFigure::Kind::kCampbell);
   if (!campbell.empty())
-    doc.sections.push_back({"campbell", "Campbell diagram", std::move(campbell)});
+    // "campbell" is the figure's id (its file stem); ids are unique in the document.
+    doc.sections.push_back({"campbell-diagram", "Campbell diagram", std::move(campbell)});
 
   append_reference_sections(doc, {{file, case_file_hash}});
   for (figures::StandardFigure& f : standard) out.figures.push_back(std::move(f.file));

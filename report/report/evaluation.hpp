@@ -1,12 +1,13 @@
 #pragma once
 // The computations behind a report: case files loaded once, varied the way a figure or table
 // asks (another sweep, point-mass disks, another formulation, another support stiffness), and
-// their results computed once per variant.
+// their results computed once per variant, of which only what the report reads is kept.
 #include <cstddef>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,35 @@ struct CaseVariant {
   std::string key() const;
 };
 
+// What a report reads of one variant's results. Registered with the Evaluator before the report
+// is built (register_result_needs), so that each variant is solved once, with only the analyses
+// read, and only these parts are kept.
+struct ResultNeeds {
+  std::set<std::size_t> response_nodes;  // user nodes (0-based) whose response over speed is read
+  std::set<std::size_t> peak_nodes;      // user nodes whose response peaks are read
+  bool campbell = false;                 // the Campbell diagram
+};
+
+// The parts of one variant's results a report reads, extracted from run_case() and kept to the
+// end of the report; the rest (every other node's response, critical speeds, maps, shapes) is
+// dropped as soon as they are extracted.
+struct VariantResults {
+  // Per node of ResultNeeds::response_nodes: its response over the variant's sweep, as an
+  // UnbalanceResponse of that one node (node_count 1: read it at node 0).
+  std::map<std::size_t, UnbalanceResponse> response;
+  std::vector<ResponsePeak> peaks;  // of ResultNeeds::peak_nodes, ascending node then speed
+  CampbellDiagram campbell;         // empty unless read
+  ResultNeeds held;                 // what the above holds
+  std::size_t singular_speeds = 0;  // of the variant's sweep (UnbalanceResponse::singular_count)
+};
+
+// What the evaluator has computed and kept so far (a test hook: memory and solves, counted).
+struct EvaluatorStatistics {
+  std::size_t solves = 0;           // run_case() calls: one per distinct (case content, variant)
+  std::size_t campbell_solves = 0;  // of which computed a Campbell diagram
+  std::size_t kept_response_points = 0;  // (speed, node) response values kept, all variants
+};
+
 class Evaluator {
  public:
   // Case names resolve to case_dir/<name>.toml.
@@ -58,10 +88,31 @@ class Evaluator {
                            const CaseVariant& variant,
                            const SourceLocation& where);
 
-  // run_case() of the variant, computed once.
-  const CaseResults& results(const std::string& name,
-                             const CaseVariant& variant,
-                             const SourceLocation& where);
+  // Registers that the report reads `needs` of the variant's results (adding to what is already
+  // registered). Register everything before the first read of a variant; reading something not
+  // registered solves the variant again (counted in statistics()): never wrong, only slower.
+  void need(const std::string& name,
+            const CaseVariant& variant,
+            const ResultNeeds& needs,
+            const SourceLocation& where);
+
+  // The response of user node `node` over the variant's sweep (an UnbalanceResponse of one node:
+  // read it at node 0; no speeds when the variant has no sweep), its response peaks, and the
+  // variant's Campbell diagram. Each variant is solved once (results cached by the case file's
+  // content and the variant), by run_case() with only what is registered: no critical speeds,
+  // maps or shapes (the report computes those itself), Campbell only when it is read, peaks only
+  // at the nodes read. The references stay valid to the end of the evaluator.
+  const UnbalanceResponse& response(const std::string& name,
+                                    const CaseVariant& variant,
+                                    std::size_t node,
+                                    const SourceLocation& where);
+  std::vector<ResponsePeak> peaks(const std::string& name,
+                                  const CaseVariant& variant,
+                                  std::size_t node,
+                                  const SourceLocation& where);
+  const CampbellDiagram& campbell(const std::string& name,
+                                  const CaseVariant& variant,
+                                  const SourceLocation& where);
 
   // The first `count` undamped critical speeds of the variant's rotor (Wittrick-Williams,
   // critical_speeds.hpp; bearings by their mean direct stiffness) [rad/s].
@@ -75,13 +126,30 @@ class Evaluator {
 
   const std::filesystem::path& case_dir() const { return case_dir_; }
 
+  const EvaluatorStatistics& statistics() const { return statistics_; }
+
+  // Singular speeds (an undamped system driven exactly at a critical speed: gaps in curves, "–"
+  // in cells) of every variant solved so far, each variant counted once: the report's exit code.
+  std::size_t singular_speeds() const;
+
  private:
+  // The cache key of the variant's results: the case file's content hash and the variant.
+  std::string result_key(const std::string& name,
+                         const CaseVariant& variant,
+                         const SourceLocation& where);
+  // The variant's kept results, solved (again) when they do not hold everything registered.
+  const VariantResults& solved(const std::string& name,
+                               const CaseVariant& variant,
+                               const SourceLocation& where);
+
   std::filesystem::path case_dir_;
   std::map<std::string, std::unique_ptr<Case>> cases_;
   std::map<std::string, std::string> hashes_;
   std::map<std::string, std::unique_ptr<Case>> variants_;
-  std::map<std::string, std::unique_ptr<CaseResults>> results_;
+  std::map<std::string, ResultNeeds> needs_;                        // by result_key
+  std::map<std::string, std::unique_ptr<VariantResults>> results_;  // by result_key
   std::map<std::string, std::unique_ptr<CriticalSpeeds>> critical_;
+  EvaluatorStatistics statistics_;
 };
 
 // `c` with `variant` applied (stations set to every node, so every node's peaks are found).

@@ -6,6 +6,7 @@
 
 #include "report/markdown.hpp"
 #include "report/templates.hpp"
+#include "rotor/plot/control_characters.hpp"
 
 namespace rotor::report {
 namespace {
@@ -44,16 +45,19 @@ std::string render_template(std::string_view name, const data& d, Format format)
     throw std::logic_error(fmt::format("report template '{}': {}", name, m.error_message()));
   if (format == Format::kMarkdown)
     m.set_custom_escape([](const std::string& s) { return escape_markdown(s); });
+  else
+    m.set_custom_escape([](const std::string& s) { return escape_html(s); });
   std::string out = m.render(d);
   if (!m.is_valid())
     throw std::logic_error(fmt::format("report template '{}': {}", name, m.error_message()));
   return out;
 }
 
-// Markdown field -> the template's form of it: raw Markdown, or HTML from cmark.
+// Markdown field -> the template's form of it: HTML from cmark, or the Markdown cleaned of what
+// that HTML does not show (raw HTML, unsafe links), so both formats show the same prose.
 data markdown_field(const std::string& markdown, Format format) {
   if (markdown.empty()) return data(false);
-  return data(format == Format::kHtml ? markdown_to_html(markdown) : markdown);
+  return data(format == Format::kHtml ? markdown_to_html(markdown) : sanitize_markdown(markdown));
 }
 
 data table_data(const Table& t, Format format) {
@@ -125,6 +129,9 @@ data document_data(const Document& doc, Format format) {
     data f;
     f.set("label", label);
     f.set("value", value);
+    // Markdown shows a value (a file name, a version) as code: a fence longer than any run of
+    // backticks in it, so a backtick in a file name cannot end the span and start markup.
+    f.set("value_code", markdown_code_span(value));
     facts.push_back(f);
   }
   d.set("facts", facts);
@@ -155,6 +162,44 @@ data document_data(const Document& doc, Format format) {
 }
 
 }  // namespace
+
+std::string escape_html(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\t':
+      case '\n':
+      case '\r':
+        out += ch;  // whitespace in HTML text and attribute values
+        break;
+      default:
+        if (const std::size_t n = plot::control_character_length(text, i); n > 0) {
+          out += plot::kReplacementCharacter;
+          i += n - 1;
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out;
+}
 
 std::string render_html(const Document& document) {
   return render_template("report.html", document_data(document, Format::kHtml), Format::kHtml);

@@ -11,6 +11,11 @@
 
 namespace rotor::report {
 
+// Plain text as HTML text or a quoted attribute value, as mustache's {{value}} escapes it (the
+// five characters & < > " ' become entities), with every control character other than tab and
+// line breaks (C0, DEL, C1, NUL included) replaced by U+FFFD: a NUL is a parse error in HTML.
+std::string escape_html(std::string_view text);
+
 std::string render_html(const Document& document);
 std::string render_markdown(const Document& document);
 

@@ -6,6 +6,9 @@
 #include <limits>
 #include <vector>
 
+#include "rotor/plot/axis.hpp"
+#include "rotor/plot/plot_frame.hpp"
+
 namespace rotor::plot {
 namespace {
 
@@ -134,6 +137,41 @@ TEST(NiceDomain, ReversedOrderOfValuesDoesNotMatter) {
   const std::vector<double> b = {1.0, 4.0, 9.0};
   EXPECT_EQ(nice_domain(a, ScaleKind::kLinear).lo, nice_domain(b, ScaleKind::kLinear).lo);
   EXPECT_EQ(nice_domain(a, ScaleKind::kLinear).hi, nice_domain(b, ScaleKind::kLinear).hi);
+}
+
+TEST(NiceDomain, ValuesCloserThanDoublesResolveAreWidenedLikeOneValue) {
+  // `speeds = [5000, 5000.000000000001]`: one ulp apart; ticking that span hung the locator.
+  const std::vector<double> speeds = {5000.0, 5000.000000000001};
+  const Domain d = nice_domain(speeds, ScaleKind::kLinear);
+  EXPECT_TRUE(resolvable(d));
+  EXPECT_LE(d.lo, 4500.0);
+  EXPECT_GE(d.hi, 5500.0);
+  const std::vector<double> far = {1e16, 1.000000000000001e16};
+  EXPECT_TRUE(resolvable(nice_domain(far, ScaleKind::kLinear)));
+}
+
+TEST(AxisDomain, FixedRangeBelowDoubleResolutionIsWidenedAroundItsCentre) {
+  Axis y;
+  y.range = Domain{1.0, 1.0000000000000004};
+  const std::vector<double> none;
+  const Domain d = axis_domain(y, none, 0.0);
+  EXPECT_TRUE(resolvable(d));
+  EXPECT_LT(d.lo, 1.0);
+  EXPECT_GT(d.hi, 1.0000000000000004);
+  EXPECT_NEAR(d.hi - d.lo, 2.0 * kMinRelativeSpan, 1e-15);
+  // Reversed stays reversed; a log axis stays positive.
+  y.range = Domain{1.0000000000000006e17, 1e17};
+  const Domain r = axis_domain(y, none, 0.0);
+  EXPECT_GT(r.lo, r.hi);
+  y.kind = ScaleKind::kLog10;
+  y.range = Domain{1e-300, 1.0000000000000002e-300};
+  const Domain l = axis_domain(y, none, 0.0);
+  EXPECT_GT(l.lo, 0.0);
+  EXPECT_TRUE(resolvable(l));
+  // A range that doubles resolve is kept exactly.
+  y.kind = ScaleKind::kLinear;
+  y.range = Domain{1.0 - 1e-12, 1.0 + 1e-12};
+  EXPECT_EQ(axis_domain(y, none, 0.0).lo, 1.0 - 1e-12);
 }
 
 }  // namespace

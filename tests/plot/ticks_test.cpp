@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "rotor/plot/scale.hpp"
+
 namespace rotor::plot {
 namespace {
 
@@ -222,6 +224,71 @@ TEST(Format, LogDecadesAreSuperscriptMarkup) {
   EXPECT_EQ(format_log10_mantissa(2e-3), "2×10<sup>\u22123</sup>");
   EXPECT_EQ(format_log10_mantissa(5e4), "5×10<sup>4</sup>");
   EXPECT_EQ(format_log10_mantissa(1e5), "10<sup>5</sup>");
+}
+
+// Ranges narrower than doubles resolve at their magnitude, from the reliability review (F2): the
+// tick index k = lo / step passed 2^53, where k + 1 == k, and the tick loops never ended. Each
+// test must simply finish, with a bounded number of ticks in the range.
+struct NarrowRange {
+  double lo;
+  double hi;
+};
+constexpr NarrowRange kUnresolvableRanges[] = {
+    {5000.0, 5000.000000000001},      // `speeds = [5000, 5000.000000000001]`
+    {1.0, 1.0000000000000004},        // `y_range = [1.0, 1.0000000000000004]`
+    {1e17, 1.0000000000000006e17},    // `x_range` near 1e17
+    {1e16, 1.000000000000001e16},     // a sweep from 1e16 to 1.000000000000001e16 rpm
+    {-1.0000000000000002e15, -1e15},  // the same below zero
+};
+
+void expect_bounded_ticks_in(const std::vector<Tick>& ticks, double lo, double hi) {
+  EXPECT_LE(ticks.size(), 1000u);
+  for (const Tick& t : ticks) {
+    EXPECT_GE(t.value, std::min(lo, hi) - std::abs(hi - lo));
+    EXPECT_LE(t.value, std::max(lo, hi) + std::abs(hi - lo));
+  }
+}
+
+TEST(DegenerateRange, LinearLocatorEndsOnRangesBelowDoubleResolution) {
+  for (const NarrowRange& r : kUnresolvableRanges) {
+    SCOPED_TRACE(r.lo);
+    // Long axes ask for minor ticks too: their loop hung on its own (the 1e16 sweep).
+    for (double length : {80.0, 300.0, 2000.0, 1e6}) {
+      expect_bounded_ticks_in(locate_linear(r.lo, r.hi, length), r.lo, r.hi);
+      expect_bounded_ticks_in(locate_linear(r.hi, r.lo, length, kVerticalTickSpacing), r.lo, r.hi);
+    }
+    expect_bounded_ticks_in(locate_linear_step(r.lo, r.hi, 1e-30), r.lo, r.hi);
+    expect_bounded_ticks_in(locate_linear_step(r.lo, r.hi, 90.0), r.lo, r.hi);
+    if (r.lo > 0.0) expect_bounded_ticks_in(locate_log10(r.lo, r.hi, 300.0), r.lo, r.hi);
+  }
+}
+
+TEST(DegenerateRange, StepsTooSmallForTheMagnitudeGiveNoTicks) {
+  // 1e6 majors would be needed: more than any axis shows.
+  EXPECT_TRUE(locate_linear_step(0.0, 1e6, 1.0).empty());
+  // Indices near 2^53: k + 1 == k would repeat one value forever.
+  EXPECT_TRUE(locate_linear_step(9.007199254740992e15, 9.007199254740996e15, 1.0).empty());
+}
+
+TEST(DegenerateRange, WidenedRangeGetsDistinctLabels) {
+  for (const NarrowRange& r : kUnresolvableRanges) {
+    SCOPED_TRACE(r.lo);
+    ASSERT_FALSE(resolvable({r.lo, r.hi}));
+    const Domain d = widen_to_resolvable({r.lo, r.hi});
+    EXPECT_TRUE(resolvable(d));
+    EXPECT_LT(d.lo, r.lo + (r.hi - r.lo) / 2.0);
+    EXPECT_GT(d.hi, r.lo + (r.hi - r.lo) / 2.0);
+    const auto l = labels(locate_linear(d.lo, d.hi, 300.0));
+    ASSERT_GE(l.size(), 2u);
+    EXPECT_EQ(std::set<std::string>(l.begin(), l.end()).size(), l.size()) << "labels repeat";
+  }
+}
+
+TEST(DegenerateRange, LogDecadeLoopsEndAtTheExtremesOfDoubles) {
+  const auto t = locate_log10(5e-324, 1.7e308, 300.0);
+  EXPECT_FALSE(t.empty());
+  EXPECT_LE(t.size(), 1000u);
+  expect_bounded_ticks_in(locate_log10(1e-300, 1e300, 1e6), 1e-300, 1e300);
 }
 
 }  // namespace

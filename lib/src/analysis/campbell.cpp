@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -58,6 +59,80 @@ double modal_assurance(const std::vector<std::complex<double>>& a,
   return aa > 0.0 && bb > 0.0 ? std::norm(ab) / (aa * bb) : 0.0;
 }
 
+// How well mode `b` continues mode `a`: their MAC, less kFrequencyWeight times their relative
+// difference in whirl frequency. The frequency term separates what shapes alone cannot: the
+// complex shapes of a non-conservative rotor are not orthogonal (MAC 0.8 between the two modes of
+// a pair split by anisotropy), and the two modes of a nearly defective pair (one-way cross-coupled
+// bearings near rest) have almost equal shapes; over a short step a mode's frequency moves far
+// less than the distance to its neighbour. (Whirl direction does not serve: it flips for nearly
+// planar orbits.)
+constexpr double kFrequencyWeight = 10.0;
+double relative_frequency_distance(const DampedMode& a, const DampedMode& b) {
+  const double scale = std::max(std::abs(a.whirl_frequency), std::abs(b.whirl_frequency));
+  return scale > 0.0 ? std::abs(a.whirl_frequency - b.whirl_frequency) / scale : 0.0;
+}
+double continuation_score(const DampedMode& a, const DampedMode& b) {
+  return modal_assurance(a.shape, b.shape) - kFrequencyWeight * relative_frequency_distance(a, b);
+}
+
+// The mode of `candidates` that continues `reference`, and whether that is clear: its score is at
+// least kClearMac and either ahead of every other by kMacMargin, or at most half as far in
+// frequency as the runner-up (a nearly defective pair, whose shapes stay alike however short the
+// step).
+struct Continuation {
+  std::size_t index = 0;
+  bool clear = false;
+};
+Continuation continuation(const DampedMode& reference, const std::vector<DampedMode>& candidates);
+
+// A pairing of a mode with one at a neighbouring speed is clear when its MAC is at least this and
+// no other mode comes within kMacMargin of it; otherwise the interval is subdivided.
+constexpr double kClearMac = 0.5;
+constexpr double kMacMargin = 0.2;
+// Subdivisions at most while following one step of the grid or one trial of a refinement: a
+// bracket is split down to 2^-12 of its width, far below where any real pair stays ambiguous.
+constexpr int kMaxSubdivisions = 12;
+
+// Where two modes at one speed have whirl frequencies this close (relative), their computed
+// shapes may be any mixes of the two (the forward and backward pair of an isotropic rotor at
+// rest; a defective pair, split by rounding only, of one-way cross-coupled bearings at rest):
+// the shapes are taken from kBesideDegenerate of the grid step beside that speed, where the pair
+// has split. For modes that were not degenerate this is only a slightly moved reference shape.
+constexpr double kDegenerateFrequency = 1e-3;
+constexpr double kBesideDegenerate = 1e-2;
+
+Continuation continuation(const DampedMode& reference, const std::vector<DampedMode>& candidates) {
+  Continuation c;
+  long runner_up = -1;
+  double best = -1e300, second = -1e300;
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const double score = continuation_score(reference, candidates[j]);
+    if (score > best) {
+      if (best > -1e300) runner_up = static_cast<long>(c.index);
+      second = best;
+      best = score;
+      c.index = j;
+    } else if (score > second) {
+      second = score;
+      runner_up = static_cast<long>(j);
+    }
+  }
+  if (candidates.empty() || best < kClearMac) return c;
+  c.clear =
+      runner_up < 0 || second <= best - kMacMargin ||
+      2.0 * relative_frequency_distance(reference, candidates[c.index]) <=
+          relative_frequency_distance(reference, candidates[static_cast<std::size_t>(runner_up)]);
+  return c;
+}
+
+// Whether every mode of `previous` pairs clearly (kClearMac, kMacMargin) with one of `modes`.
+bool pairing_is_clear(const std::vector<DampedMode>& previous,
+                      const std::vector<DampedMode>& modes) {
+  if (previous.size() != modes.size()) return true;  // follow_modes keeps the ranking then
+  for (const DampedMode& p : previous)
+    if (!continuation(p, modes).clear) return false;
+  return true;
+}
 // Reorders `modes` so that modes[i] is the mode that previous[i] became: pairs are taken by
 // decreasing MAC while it is at least kSameModeMac, and the modes left over (one that entered the
 // lowest `modes` as another left) fill the slots left over in ascending frequency. Modes are thus
@@ -68,8 +143,7 @@ void follow_modes(const std::vector<DampedMode>& previous, std::vector<DampedMod
   if (previous.size() != n || n < 2) return;
   std::vector<std::vector<double>> mac(n, std::vector<double>(n));
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j)
-      mac[i][j] = modal_assurance(previous[i].shape, modes[j].shape);
+    for (std::size_t j = 0; j < n; ++j) mac[i][j] = continuation_score(previous[i], modes[j]);
   std::vector<long> slot_of(n, -1), mode_in(n, -1);  // current mode -> slot, slot -> mode
   for (std::size_t pair = 0; pair < n; ++pair) {
     double best = kSameModeMac;
@@ -115,46 +189,151 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
 #pragma omp parallel for schedule(dynamic)
   for (long k = 0; k < count; ++k)
     diagram.points[k] = damped_modes(assembler, spin_speeds[k], modes);
-  for (std::size_t k = 1; k < diagram.points.size(); ++k)
-    follow_modes(diagram.points[k - 1].modes, diagram.points[k].modes);
-
-  // The mode of shape `reference` at a speed between grid points (a fresh solve; the mode of
-  // largest MAC with it); a zero mode in the rare case that none is left (it turned overdamped),
-  // which keeps the bracket valid.
-  auto mode_at = [&](const DampedMode& reference, double spin_speed) {
-    const DampedModes p = damped_modes(assembler, spin_speed, modes);
-    if (p.status != EigenStatus::kOk || p.modes.empty()) return DampedMode{};
-    std::size_t best = 0;
-    double best_mac = -1.0;
-    for (std::size_t j = 0; j < p.modes.size(); ++j) {
-      const double mac = modal_assurance(reference.shape, p.modes[j].shape);
-      if (mac > best_mac) best_mac = mac, best = j;
+  // A degenerate pair (an isotropic rotor at rest) has arbitrary shapes; take those a hair to
+  // the right (or left, at the last speed), where the pair has split into its forward and backward
+  // modes, so that each can be followed by its shape.
+  // `beside[k]`, where point k is degenerate, is where its modes are followed from: their
+  // frequencies there have split too (a defective pair splits as the square root of the speed,
+  // so that at the point itself neither shape nor frequency tells its two modes apart).
+  std::vector<std::optional<DampedModes>> beside(diagram.points.size());
+  for (std::size_t k = 0; k < diagram.points.size(); ++k) {
+    DampedModes& point = diagram.points[k];
+    bool degenerate = false;
+    for (std::size_t j = 0; j + 1 < point.modes.size(); ++j)
+      degenerate = degenerate ||
+                   std::abs(point.modes[j + 1].whirl_frequency - point.modes[j].whirl_frequency) <=
+                       kDegenerateFrequency * point.modes[j + 1].whirl_frequency;
+    if (!degenerate) continue;
+    const double width = k + 1 < diagram.points.size()
+                             ? diagram.points[k + 1].spin_speed - point.spin_speed
+                             : (k > 0 ? point.spin_speed - diagram.points[k - 1].spin_speed : 1.0);
+    const double side = k + 1 < diagram.points.size() ? 1.0 : -1.0;
+    const DampedModes near =
+        damped_modes(assembler, point.spin_speed + side * kBesideDegenerate * width, modes);
+    if (near.status != EigenStatus::kOk || near.modes.size() != point.modes.size()) continue;
+    for (std::size_t j = 0; j < point.modes.size(); ++j) {
+      point.modes[j].shape = near.modes[j].shape;
+      point.modes[j].whirl = near.modes[j].whirl;
     }
-    return p.modes[best];
+    beside[k] = near;
+  }
+  // Modes followed from grid speed to grid speed by their shapes, through midpoints where the
+  // pairing is not clear (a coarse grid), so that a mode keeps its number whatever the grid.
+  // At most kMaxSolvesPerStep extra solves for one step of the grid.
+  constexpr int kMaxSolvesPerStep = 64;
+  bool ambiguous = false;
+  int step_solves = 0;
+  std::function<void(const DampedModes&, DampedModes&, int)> follow =
+      [&](const DampedModes& previous, DampedModes& next, int depth) {
+        const bool clear = pairing_is_clear(previous.modes, next.modes);
+        if (clear || depth >= kMaxSubdivisions || step_solves >= kMaxSolvesPerStep ||
+            next.status != EigenStatus::kOk) {
+          ambiguous = ambiguous || !clear;
+          follow_modes(previous.modes, next.modes);
+          return;
+        }
+        ++step_solves;
+        DampedModes mid =
+            damped_modes(assembler, 0.5 * (previous.spin_speed + next.spin_speed), modes);
+        if (mid.status != EigenStatus::kOk) {
+          ambiguous = true;
+          follow_modes(previous.modes, next.modes);
+          return;
+        }
+        follow(previous, mid, depth + 1);
+        follow(mid, next, depth + 1);
+      };
+  // The modes beside point k, in the order that following gave point k (their shapes are point
+  // k's own, so they pair exactly).
+  auto start_of = [&](std::size_t k) -> const DampedModes& {
+    if (!beside[k]) return diagram.points[k];
+    follow_modes(diagram.points[k].modes, beside[k]->modes);
+    return *beside[k];
+  };
+  for (std::size_t k = 1; k < diagram.points.size(); ++k) {
+    step_solves = 0;
+    follow(start_of(k - 1), diagram.points[k], 0);
+  }
+
+  // Mode `mode` of the diagram at a speed inside a grid interval, for the refinements: a fresh
+  // solve, paired by MAC with the nearest speed at which that mode is already known (the two grid
+  // points at first, then every trial), through midpoints while the pairing is not clear, so that
+  // a wide bracket cannot hand the trial to another mode. A zero mode where none is left (it
+  // turned overdamped) keeps the bracket valid.
+  struct Known {
+    double spin_speed;
+    DampedMode mode;
+  };
+  // The walk toward a trial speed from the nearest known one halves its step until the pairing
+  // is clear, at most kMaxSubdivisions times a step and kMaxSolvesPerTrial solves in all.
+  constexpr int kMaxSolvesPerTrial = 48;
+  auto mode_on_path = [&](std::vector<Known>& path, double spin_speed) -> DampedMode {
+    int solves = 0;
+    while (true) {
+      std::size_t nearest = 0;
+      for (std::size_t k = 1; k < path.size(); ++k)
+        if (std::abs(path[k].spin_speed - spin_speed) <
+            std::abs(path[nearest].spin_speed - spin_speed))
+          nearest = k;
+      const Known from = path[nearest];
+      double target = spin_speed;
+      for (int halving = 0;; ++halving) {
+        const DampedModes p = damped_modes(assembler, target, modes);
+        ++solves;
+        if (p.status != EigenStatus::kOk || p.modes.empty()) return DampedMode{};
+        const Continuation next = continuation(from.mode, p.modes);
+        const std::size_t best = next.index;
+        const bool clear = next.clear;
+        const bool give_up = halving >= kMaxSubdivisions || solves >= kMaxSolvesPerTrial ||
+                             target == from.spin_speed;
+        if (clear || give_up) {
+          ambiguous = ambiguous || !clear;
+          path.push_back({target, p.modes[best]});
+          if (target == spin_speed || !clear) return p.modes[best];
+          break;  // one clear step nearer: walk on from there
+        }
+        target = 0.5 * (from.spin_speed + target);
+      }
+    }
   };
   for (std::size_t i = 0; i + 1 < diagram.points.size(); ++i) {
     const DampedModes& left = diagram.points[i];
     const DampedModes& right = diagram.points[i + 1];
     const std::size_t shared = std::min(left.modes.size(), right.modes.size());
     for (std::size_t mode = 0; mode < shared; ++mode) {
-      const DampedMode& reference = left.modes[mode];
+      const DampedModes& start = beside[i] ? *beside[i] : left;
+      std::vector<Known> path = {{start.spin_speed, start.modes[mode]},
+                                 {right.spin_speed, right.modes[mode]}};
+      auto mode_at = [&](double spin_speed) { return mode_on_path(path, spin_speed); };
       const double a = left.spin_speed, b = right.spin_speed;
       const double fa = left.modes[mode].whirl_frequency - a;
       const double fb = right.modes[mode].whirl_frequency - b;
       if ((fa > 0.0) != (fb > 0.0)) {
-        const double speed =
-            illinois_root([&](double s) { return mode_at(reference, s).whirl_frequency - s; }, a, b,
-                          fa, fb, kRefineTolerance);
-        const DampedMode m = mode_at(reference, speed);
+        const double speed = illinois_root([&](double s) { return mode_at(s).whirl_frequency - s; },
+                                           a, b, fa, fb, kRefineTolerance);
+        const DampedMode m = mode_at(speed);
         diagram.crossings.push_back({mode, speed, m.whirl, m.log_decrement});
       }
       const double ga = left.modes[mode].log_decrement - kUnstableLogDecrement;
       const double gb = right.modes[mode].log_decrement - kUnstableLogDecrement;
-      if (ga >= 0.0 && gb < 0.0) {
+      const bool beside_unstable = beside[i] && beside[i]->modes[mode].unstable();
+      if (ga >= 0.0 && gb < 0.0 && a == 0.0 && beside_unstable) {
+        // Unstable already just beside rest, where the pair is degenerate (a defective pair of
+        // one-way cross-coupled bearings, neutrally stable at rest and unstable at any speed):
+        // the onset is rest itself, where the two modes cannot be told apart, not refined.
+        const DampedMode& m = beside[i]->modes[mode];
+        diagram.instabilities.push_back({mode, a, m.whirl_frequency, m.whirl, false});
+      } else if (ga >= 0.0 && gb < 0.0) {
+        // From beside a degenerate point where the mode is still stable there: the refinement
+        // then starts where the mode is known apart from its pair.
+        const bool from_beside = beside[i] && !beside_unstable;
+        const double from = from_beside ? beside[i]->spin_speed : a;
+        const double g_from =
+            from_beside ? beside[i]->modes[mode].log_decrement - kUnstableLogDecrement : ga;
         const double speed = illinois_root(
-            [&](double s) { return mode_at(reference, s).log_decrement - kUnstableLogDecrement; },
-            a, b, ga, gb, kRefineTolerance);
-        const DampedMode m = mode_at(reference, speed);
+            [&](double s) { return mode_at(s).log_decrement - kUnstableLogDecrement; }, from, b,
+            g_from, gb, kRefineTolerance);
+        const DampedMode m = mode_at(speed);
         diagram.instabilities.push_back({mode, speed, m.whirl_frequency, m.whirl, true});
       }
     }
@@ -169,6 +348,38 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
   auto by_speed = [](const auto& a, const auto& b) { return a.spin_speed < b.spin_speed; };
   std::stable_sort(diagram.crossings.begin(), diagram.crossings.end(), by_speed);
   std::stable_sort(diagram.instabilities.begin(), diagram.instabilities.end(), by_speed);
+  // Crossings at one speed are as many as the modes that cross there (a double mode, such as the
+  // forward and backward whirl of a rotor without gyroscopic coupling, crosses twice); more mean
+  // that two followed modes became one: kept as many times as there are such modes, and said.
+  std::vector<CampbellDiagram::Crossing> distinct;
+  for (std::size_t first = 0; first < diagram.crossings.size();) {
+    std::size_t end = first + 1;
+    while (end < diagram.crossings.size() &&
+           std::abs(diagram.crossings[end].spin_speed - diagram.crossings[first].spin_speed) <=
+               1e-8 * diagram.crossings[first].spin_speed)
+      ++end;
+    std::size_t keep = end - first;
+    if (keep > 1) {
+      const double speed = diagram.crossings[first].spin_speed;
+      const DampedModes there = damped_modes(assembler, speed, modes);
+      std::size_t crossing_there = 0;
+      for (const DampedMode& m : there.modes)
+        crossing_there += std::abs(m.whirl_frequency - speed) <= 1e-6 * speed ? 1 : 0;
+      if (crossing_there < keep) {
+        ambiguous = true;
+        keep = std::max<std::size_t>(crossing_there, 1);
+      }
+    }
+    distinct.insert(distinct.end(), diagram.crossings.begin() + static_cast<long>(first),
+                    diagram.crossings.begin() + static_cast<long>(first + keep));
+    first = end;
+  }
+  diagram.crossings = std::move(distinct);
+  if (ambiguous)
+    diagram.warning =
+        "modes could not be told apart by their shapes everywhere between the speeds of the "
+        "grid (after 12 subdivisions of a step); mode numbers, crossings and onsets may be "
+        "mixed up: use a finer [campbell] speed grid";
   return diagram;
 }
 

@@ -1,5 +1,7 @@
 #include "rotor/analysis/critical_speeds.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cassert>
@@ -8,6 +10,7 @@
 
 #include "rotor/conventions.hpp"
 #include "rotor/numerics/element_stiffness.hpp"
+#include "rotor/numerics/transfer_matrix.hpp"
 
 namespace rotor {
 namespace {
@@ -15,11 +18,6 @@ namespace {
 // Half-bandwidth of the reduced one-plane matrix: an element couples (w, w') at its two nodes,
 // four consecutive reduced indices.
 constexpr int kPlanarHalfBandwidth = 3;
-
-// An element is "on its pole" when 1/cosh x - cos x (= (1 - cos x cosh x) / cosh x, the
-// denominator of its frequency functions) is below this: 10 times the band inside which
-// exact_element_stiffness shifts x itself, so that J0 and D are always evaluated at the same x.
-constexpr double kPoleBand = 1e-10;
 
 // Relative steps by which a count is moved off a pole or an unreliable pivot: 1e-11, doubled up to
 // kMaxNudges times (at most ~1e-8 in all).
@@ -29,6 +27,18 @@ constexpr int kMaxNudges = 10;
 // Where the geometric search for `count` critical speeds gives up: element frequency parameters
 // beyond this are outside what element_stiffness.hpp evaluates.
 constexpr double kMaxFrequencyParameter = 1e3;
+
+// Members of the count at most, over the whole shaft: beyond this (a trial speed where the
+// sections' x add up to more than ~1.5e6) each element is a member of its own, as an exact
+// element, and only the contrast check guards the count.
+constexpr double kMaxCountMembers = 1e6;
+
+// How far (relative to its share of a bay's x) a member of the count may be overfull or
+// underfull rather than be cut: it keeps slivers of rounding size out of the members.
+constexpr double kSlack = 1e-6;
+
+// Half of the unit roundoff, the rounding of one operation.
+constexpr double kEpsilon = 1.1102230246251565e-16;
 
 double bearing_stiffness(const Bearing& b, double spin_speed, BearingStiffnessChoice choice) {
   const Eigen::Matrix2d k = b.at(spin_speed).stiffness;
@@ -69,6 +79,8 @@ std::string_view to_string(CriticalSpeedStatus status) {
       return "ok";
     case CriticalSpeedStatus::kCountNotReached:
       return "count_not_reached";
+    case CriticalSpeedStatus::kUncertain:
+      return "uncertain";
   }
   return "unknown";
 }
@@ -89,6 +101,81 @@ CriticalSpeedSolver::CriticalSpeedSolver(const Rotor& rotor,
   reduced_count_ = static_cast<std::size_t>(next);
   assert(reduced_count_ > 0);  // every mesh node keeps its slope
   matrix_ = SymmetricBandMatrix(reduced_count_, kPlanarHalfBandwidth);
+  for (const Element& e : mesh_.elements)
+    x_per_root_omega_.push_back(
+        e.mass_per_length > 0.0 ? e.length * std::pow(e.mass_per_length / e.bending_stiffness, 0.25)
+                                : 0.0);
+  point_node_.assign(mesh_.mesh_node_count(), false);
+  point_node_.front() = point_node_.back() = true;
+  for (const Disk& d : rotor.disks) point_node_[mesh_.mesh_node_of_user[d.node]] = true;
+  for (const Bearing& b : rotor.bearings) point_node_[mesh_.mesh_node_of_user[b.node]] = true;
+}
+
+void CriticalSpeedSolver::build_members(double spin_speed) {
+  pieces_.clear();
+  members_.clear();
+  count_node_of_mesh_node_.assign(mesh_.mesh_node_count(), -1);
+  count_node_of_mesh_node_[0] = 0;
+  const double root_omega = std::sqrt(spin_speed);
+  const std::vector<Element>& elements = mesh_.elements;
+  auto close_member = [&](std::size_t first_piece) {
+    members_.push_back(Member{first_piece, pieces_.size()});
+  };
+  double total = 0.0;  // members needed, if every bay were cut at kMaxTransferX
+  for (std::size_t e = 0; e < elements.size(); ++e)
+    total += x_per_root_omega_[e] * root_omega / kMaxTransferX + 1.0;
+  if (total > kMaxCountMembers) {  // every element an exact member of its own
+    for (std::size_t e = 0; e < elements.size(); ++e) {
+      const Element& el = elements[e];
+      pieces_.push_back({el.length, el.bending_stiffness, el.mass_per_length, 1});
+      close_member(pieces_.size() - 1);
+      count_node_of_mesh_node_[el.left_node + 1] = static_cast<long>(members_.size());
+    }
+    return;
+  }
+  // Bay by bay: the elements from one point node to the next.
+  for (std::size_t bay_first = 0; bay_first < elements.size();) {
+    std::size_t bay_end = bay_first + 1;  // one past the bay's last element
+    while (!point_node_[elements[bay_end - 1].left_node + 1]) ++bay_end;
+    double bay_x = 0.0;
+    for (std::size_t e = bay_first; e < bay_end; ++e) bay_x += x_per_root_omega_[e] * root_omega;
+    // The fewest members of equal x <= kMaxTransferX (bounded: total <= kMaxCountMembers). A
+    // member may take up to kSlack more than its share rather than leave a sliver of an element
+    // to the next one, so the share is kept that much below the limit.
+    const long members =
+        std::max(1L, static_cast<long>(std::ceil(bay_x * (1.0 + kSlack) / kMaxTransferX)));
+    const double target = bay_x / static_cast<double>(members);
+    long made = 0;           // members closed in this bay
+    double budget = target;  // x still to put into the current member
+    std::size_t first_piece = pieces_.size();
+    for (std::size_t e = bay_first; e < bay_end; ++e) {
+      const Element& el = elements[e];
+      double length = el.length, x = x_per_root_omega_[e] * root_omega;
+      // Each pass closes a member, at most `members` of them, so the loop ends.
+      while (made + 1 < members) {
+        if (budget <= kSlack * target) {  // the member is full at this element's left end
+          close_member(first_piece);
+        } else if (x <= budget + kSlack * target) {  // the element fits (within the slack)
+          break;
+        } else {  // cut the element where the member is full
+          const double piece = length * (budget / x);
+          pieces_.push_back({piece, el.bending_stiffness, el.mass_per_length, 1});
+          length -= piece;
+          x -= budget;
+          close_member(first_piece);
+        }
+        first_piece = pieces_.size();
+        ++made;
+        budget = target;
+      }
+      pieces_.push_back({length, el.bending_stiffness, el.mass_per_length, 1});
+      budget -= x;
+    }
+    close_member(first_piece);
+    count_node_of_mesh_node_[elements[bay_end - 1].left_node + 1] =
+        static_cast<long>(members_.size());
+    bay_first = bay_end;
+  }
 }
 
 void CriticalSpeedSolver::assemble(double spin_speed, SymmetricBandMatrix& d) const {
@@ -120,18 +207,89 @@ void CriticalSpeedSolver::assemble(double spin_speed, SymmetricBandMatrix& d) co
 }
 
 int CriticalSpeedSolver::raw_count(double spin_speed, bool* reliable) {
-  int j0 = 0;
   *reliable = true;
-  for (const Element& e : mesh_.elements) {
-    const double x =
-        frequency_parameter(e.length, e.bending_stiffness, e.mass_per_length, spin_speed);
-    if (x >= 1.5 && std::abs(1.0 / std::cosh(x) - std::cos(x)) < kPoleBand) *reliable = false;
-    j0 += clamped_clamped_count_below(x);
+  build_members(spin_speed);
+  const std::size_t nodes = members_.size() + 1;
+  // Reduced DOFs of the count: (w, w') per count node, less w at rigid bearings.
+  count_reduced_.assign(2 * nodes, 0);
+  for (const Bearing& b : rotor_->bearings)
+    if (b.rigid)
+      count_reduced_[2 * static_cast<std::size_t>(
+                             count_node_of_mesh_node_[mesh_.mesh_node_of_user[b.node]])] = -1;
+  long next = 0;
+  for (long& index : count_reduced_)
+    if (index == 0) index = next++;
+  const std::size_t n = static_cast<std::size_t>(next);
+  if (!count_matrix_ || count_matrix_->size() != n) count_matrix_.emplace(n, kPlanarHalfBandwidth);
+  SymmetricBandMatrix& d = *count_matrix_;
+  d.set_zero();
+  // Slopes are scaled by a power of two near the length of the members at their node, so that
+  // every entry of a member's block is of one size (E I / L^3) and the pivot test of inertia(),
+  // relative to a row's largest entry, means the same in every row. A congruence by a diagonal of
+  // powers of two changes neither the inertia nor any rounding.
+  slope_scale_.assign(nodes, 1.0);
+  for (std::size_t k = 0; k < nodes; ++k) {
+    double length = 0.0;
+    int adjacent = 0;
+    for (std::size_t m : {k - 1, k})  // the members left and right of node k (k - 1 wraps at 0)
+      if (m < members_.size())
+        for (std::size_t q = members_[m].first_piece; q < members_[m].end_piece; ++q, ++adjacent)
+          length += pieces_[q].copies * pieces_[q].length;
+    if (adjacent > 0 && length > 0.0) slope_scale_[k] = std::exp2(std::round(std::log2(length)));
   }
-  if (!*reliable) return j0;
-  assemble(spin_speed, matrix_);
-  const InertiaCount inertia = matrix_.inertia();
+  auto add = [&](std::size_t i, std::size_t j, double value) {
+    const long ri = count_reduced_[i], rj = count_reduced_[j];
+    if (ri < 0 || rj < 0) return;  // a rigid constraint removes the DOF
+    const double si = i % 2 ? slope_scale_[i / 2] : 1.0, sj = j % 2 ? slope_scale_[j / 2] : 1.0;
+    d.add(static_cast<std::size_t>(ri), static_cast<std::size_t>(rj), value * si * sj);
+  };
+  int j0 = 0;
+  double contrast = 1.0;
+  Eigen::Matrix4d previous;
+  for (std::size_t m = 0; m < members_.size(); ++m) {
+    const Member& member = members_[m];
+    const ChainMember c =
+        chain_member(std::span<const UniformPiece>(pieces_.data() + member.first_piece,
+                                                   member.end_piece - member.first_piece),
+                     spin_speed);
+    if (!c.reliable) {
+      *reliable = false;
+      return j0;
+    }
+    j0 += c.clamped_count;
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = 0; j < 4; ++j) add(2 * m + i, 2 * m + j, c.stiffness(i, j));
+    if (m > 0) {  // the end stiffnesses that meet at count node m, displacement and slope
+      for (int dof = 0; dof < 2; ++dof) {
+        const double left = std::abs(previous(2 + dof, 2 + dof));
+        const double right = std::abs(c.stiffness(dof, dof));
+        if (left > 0.0 && right > 0.0)
+          contrast = std::max(contrast, std::max(left, right) / std::min(left, right));
+      }
+    }
+    previous = c.stiffness;
+  }
+  const double w2 = spin_speed * spin_speed;
+  for (const Disk& disk : rotor_->disks) {
+    const auto k =
+        static_cast<std::size_t>(count_node_of_mesh_node_[mesh_.mesh_node_of_user[disk.node]]);
+    add(2 * k, 2 * k, -disk.mass * w2);
+    add(2 * k + 1, 2 * k + 1, -effective_rotary_inertia(disk) * w2);
+  }
+  for (const Bearing& b : rotor_->bearings) {
+    if (b.rigid) continue;
+    const auto k =
+        static_cast<std::size_t>(count_node_of_mesh_node_[mesh_.mesh_node_of_user[b.node]]);
+    add(2 * k, 2 * k, bearing_stiffness(b, spin_speed, options_.bearing_stiffness));
+  }
+  const InertiaCount inertia = d.inertia();
   *reliable = inertia.reliable;
+  if (contrast > kMaxStiffnessContrast && uncertainty_.empty())
+    uncertainty_ = fmt::format(
+        "two shaft members of stiffness ratio {:.1e} meet at a node that carries a disk or "
+        "bearing (a very short section between two such nodes); the count's rounding, about "
+        "{:.0e} relative, may move or miss a critical speed",
+        contrast, kEpsilon * contrast);
   return j0 + inertia.negative;
 }
 
@@ -146,7 +304,10 @@ int CriticalSpeedSolver::count_below(double spin_speed) {
     w = spin_speed * (1.0 + step);
     step *= 2.0;
   }
-  return count;  // still unreliable after every nudge: the best available
+  if (uncertainty_.empty())
+    uncertainty_ = fmt::format(
+        "the count stayed singular within a relative 1e-8 above {:.10g} rad/s", spin_speed);
+  return count;  // still unreliable after every nudge: the best available, marked uncertain
 }
 
 int CriticalSpeedSolver::zero_speed_modes() {
@@ -242,6 +403,10 @@ CriticalSpeeds CriticalSpeedSolver::find(double max_spin_speed, int count) {
   const int wanted =
       count > 0 ? std::min(count, result.count_below_limit) : result.count_below_limit;
   bisect(0.0, zero, top, count_top, wanted, result.spin_speeds);
+  if (uncertain()) {
+    result.status = CriticalSpeedStatus::kUncertain;
+    result.note = uncertainty_;
+  }
   return result;
 }
 

@@ -58,6 +58,29 @@ void normalize_real_shape(DeflectedShape& shape) {
   for (auto& value : shape.y) value *= scale;
 }
 
+// Intervals to sample in each element of `mesh` at `intervals` per part, within kMaxShapePoints
+// points (the first three regimes of sample_deflected_shape in the header); empty for the
+// fourth, evenly spaced points.
+std::vector<std::size_t> intervals_per_element(const Mesh& mesh, int intervals) {
+  const std::size_t budget = kMaxShapePoints - 1;
+  const std::size_t elements = mesh.elements.size();
+  std::size_t parts = 0;
+  for (const Element& e : mesh.elements) parts += static_cast<std::size_t>(e.parts);
+  if (elements > budget) return {};
+  const std::size_t per_part = static_cast<std::size_t>(intervals);
+  std::vector<std::size_t> n(elements);
+  for (std::size_t k = 0; k < elements; ++k) {
+    const std::size_t p = static_cast<std::size_t>(mesh.elements[k].parts);
+    if (per_part * parts <= budget)
+      n[k] = per_part * p;
+    else if (parts <= budget)
+      n[k] = budget / parts * p;
+    else
+      n[k] = 1 + (budget - elements) * p / parts;
+  }
+  return n;
+}
+
 }  // namespace
 
 Rotor subdivided(const Rotor& rotor, int factor) {
@@ -73,6 +96,10 @@ bool sample_deflected_shape(const Mesh& mesh,
                             DeflectedShape* shape) {
   assert(dofs.size() == mesh.dof_count() && intervals >= 1);
   *shape = DeflectedShape{};
+  const std::vector<std::size_t> per_element = intervals_per_element(mesh, intervals);
+  const std::size_t budget = kMaxShapePoints - 1;
+  const double z_first = mesh.node_positions.front(), z_last = mesh.node_positions.back();
+  std::size_t next = 0;  // the next evenly spaced point (when per_element is empty)
   DeflectedShape out;
   for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
     const Element& e = mesh.elements[k];
@@ -84,15 +111,39 @@ bool sample_deflected_shape(const Mesh& mesh,
                               dofs[dof_index(m + 1, Dof::kU)], dofs[dof_index(m + 1, Dof::kTheta)]);
     const Eigen::Vector4cd qy(dofs[dof_index(m, Dof::kV)], dofs[dof_index(m, Dof::kPsi)],
                               dofs[dof_index(m + 1, Dof::kV)], dofs[dof_index(m + 1, Dof::kPsi)]);
-    // A whole-section element is sampled as densely as its `parts` subdivisions would be.
-    const int points = intervals * e.parts;
-    for (int i = k == 0 ? 0 : 1; i <= points; ++i) {
-      const double t = static_cast<double>(i) / points;
-      const Eigen::Vector4cd w = element.weights(t).cast<std::complex<double>>();
-      // The element ends are the nodes themselves, exactly.
-      out.z.push_back(i == points ? mesh.node_positions[m + 1] : e.z_left + t * e.length);
-      out.x.push_back(i == 0 ? qx(0) : i == points ? qx(2) : w.transpose() * qx);
-      out.y.push_back(i == 0 ? qy(0) : i == points ? qy(2) : w.transpose() * qy);
+    // The point at fraction t of the element; its ends are the nodes themselves, exactly.
+    const auto add = [&](double t) {
+      if (t <= 0.0) {
+        out.z.push_back(e.z_left);
+        out.x.push_back(qx(0));
+        out.y.push_back(qy(0));
+      } else if (t >= 1.0) {
+        out.z.push_back(mesh.node_positions[m + 1]);
+        out.x.push_back(qx(2));
+        out.y.push_back(qy(2));
+      } else {
+        const Eigen::Vector4cd w = element.weights(t).cast<std::complex<double>>();
+        out.z.push_back(e.z_left + t * e.length);
+        out.x.push_back(w.transpose() * qx);
+        out.y.push_back(w.transpose() * qy);
+      }
+    };
+    if (!per_element.empty()) {
+      const std::size_t points = per_element[k];
+      for (std::size_t i = k == 0 ? 0 : 1; i <= points; ++i)
+        add(static_cast<double>(i) / static_cast<double>(points));
+      continue;
+    }
+    // Evenly spaced in z: the points up to this element's right end (the last element takes the
+    // rest, so rounding in z never loses the last node).
+    const double z_right = mesh.node_positions[m + 1];
+    const bool last = k + 1 == mesh.elements.size();
+    for (; next <= budget; ++next) {
+      const double z = next == budget ? z_last
+                                      : z_first + (z_last - z_first) * static_cast<double>(next) /
+                                                      static_cast<double>(budget);
+      if (z > z_right && !last) break;
+      add(next == budget && last ? 1.0 : (z - e.z_left) / e.length);
     }
   }
   *shape = std::move(out);

@@ -181,6 +181,7 @@ void read_campbell_table(const toml::table& root, const std::string& file, Case&
     c.campbell_rpm.push_back(from + (to - from) * static_cast<double>(i) /
                                         static_cast<double>(*points - 1));
   c.campbell_rpm.back() = to;
+  s.require_ascending(c.campbell_rpm, "speeds", "rpm");
 }
 
 }  // namespace rotor

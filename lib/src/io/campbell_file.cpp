@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "campbell_summary.hpp"
+#include "chunked_text.hpp"
 #include "rotor/conventions.hpp"
 
 namespace rotor {
@@ -16,24 +17,30 @@ std::string whirl_name(int whirl) {
 
 }  // namespace
 
-std::string campbell_csv(const Case& c, const CaseResults& results) {
-  std::string csv = "spin_rpm,mode,whirl_frequency_rpm,damping_ratio,log_decrement,whirl,status\n";
+void write_campbell_csv(const Case& c, const CaseResults& results, const TextSink& sink) {
+  ChunkedText csv(sink);
+  csv.print("spin_rpm,mode,whirl_frequency_rpm,damping_ratio,log_decrement,whirl,status\n");
   const CampbellDiagram& d = results.campbell;
   for (std::size_t k = 0; k < d.points.size(); ++k) {
     const std::string speed = number(c.campbell_rpm[k]);
     const DampedModes& p = d.points[k];
     if (p.status != EigenStatus::kOk) {
-      csv += fmt::format("{},,,,,,{}\n", speed, to_string(p.status));
+      csv.print("{},,,,,,{}\n", speed, to_string(p.status));
       continue;
     }
     for (std::size_t m = 0; m < p.modes.size(); ++m) {
       const DampedMode& mode = p.modes[m];
-      csv +=
-          fmt::format("{},{},{},{},{},{},{}\n", speed, m + 1,
-                      number(rad_per_s_to_rpm(mode.whirl_frequency)), number(mode.damping_ratio),
-                      number(mode.log_decrement), mode.whirl, mode.unstable() ? "unstable" : "ok");
+      csv.print("{},{},{},{},{},{},{}\n", speed, m + 1,
+                number(rad_per_s_to_rpm(mode.whirl_frequency)), number(mode.damping_ratio),
+                number(mode.log_decrement), mode.whirl, mode.unstable() ? "unstable" : "ok");
     }
   }
+  csv.finish();
+}
+
+std::string campbell_csv(const Case& c, const CaseResults& results) {
+  std::string csv;
+  write_campbell_csv(c, results, [&csv](std::string_view piece) { csv += piece; });
   return csv;
 }
 
@@ -56,6 +63,7 @@ nlohmann::ordered_json campbell_summary(const Case& c, const CampbellDiagram& d)
                          {"log_decrement", x.log_decrement}});
   j["synchronous_crossings"] = crossings;
   j["unstable"] = !d.instabilities.empty() || d.unstable_point_count() > 0;
+  if (!d.warning.empty()) j["warning"] = d.warning;
   ordered_json instabilities = ordered_json::array();
   for (const CampbellDiagram::InstabilityOnset& u : d.instabilities)
     instabilities.push_back({{"mode", u.mode + 1},

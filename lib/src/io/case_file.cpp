@@ -472,6 +472,8 @@ void read_sweep(const toml::table& root, const std::string& file, Case& c) {
     c.sweep_rpm.back() = to;
     c.sweep_spacing = spacing == "log" ? SweepSpacing::kLog : SweepSpacing::kLinear;
   }
+  // Like a listed sweep: repeated speeds would each be solved and found as peaks of their own.
+  r.require_ascending(c.sweep_rpm, "speeds", "rpm");
 }
 
 void read_output(const toml::table& root, const std::string& file, Case& c) {

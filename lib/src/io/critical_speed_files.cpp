@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "chunked_text.hpp"
 #include "critical_speed_summary.hpp"
 #include "rotor/conventions.hpp"
 
@@ -34,15 +35,15 @@ bool finite(const DeflectedShape& shape) {
   return true;
 }
 
-void append_rows(std::string& csv,
+void append_rows(ChunkedText& csv,
                  const std::string& id,
                  const DeflectedShape& shape,
                  double z_scale,
                  double value_scale) {
   for (std::size_t i = 0; i < shape.z.size(); ++i) {
     const std::complex<double> x = shape.x[i] * value_scale, y = shape.y[i] * value_scale;
-    csv += fmt::format("{},{},{},{},{},{}\n", id, number(shape.z[i] * z_scale), number(x.real()),
-                       number(x.imag()), number(y.real()), number(y.imag()));
+    csv.print("{},{},{},{},{},{}\n", id, number(shape.z[i] * z_scale), number(x.real()),
+              number(x.imag()), number(y.real()), number(y.imag()));
   }
 }
 
@@ -68,19 +69,22 @@ bool has_shapes(const CaseResults& results) {
   return !results.critical_shapes.empty() || !results.response_shapes.empty();
 }
 
-std::string critical_speed_map_csv(const Case& c, const CaseResults& results) {
-  std::string csv = "stiffness,mode,speed_rpm\n";
-  if (!results.critical_speed_map) return csv;
-  const CriticalSpeedMap& map = *results.critical_speed_map;
-  for (std::size_t i = 0; i < map.stiffness.size(); ++i)
-    for (std::size_t m = 0; m < map.spin_speeds[i].size(); ++m)
-      csv += fmt::format("{},{},{}\n", number(case_stiffness(map.stiffness[i], c)), m + 1,
-                         number(rad_per_s_to_rpm(map.spin_speeds[i][m])));
-  return csv;
+void write_critical_speed_map_csv(const Case& c, const CaseResults& results, const TextSink& sink) {
+  ChunkedText csv(sink);
+  csv.print("stiffness,mode,speed_rpm\n");
+  if (results.critical_speed_map) {
+    const CriticalSpeedMap& map = *results.critical_speed_map;
+    for (std::size_t i = 0; i < map.stiffness.size(); ++i)
+      for (std::size_t m = 0; m < map.spin_speeds[i].size(); ++m)
+        csv.print("{},{},{}\n", number(case_stiffness(map.stiffness[i], c)), m + 1,
+                  number(rad_per_s_to_rpm(map.spin_speeds[i][m])));
+  }
+  csv.finish();
 }
 
-std::string shapes_csv(const Case& c, const CaseResults& results) {
-  std::string csv = "id,z,x_re,x_im,y_re,y_im\n";
+void write_shapes_csv(const Case& c, const CaseResults& results, const TextSink& sink) {
+  ChunkedText csv(sink);
+  csv.print("id,z,x_re,x_im,y_re,y_im\n");
   const double to_case = 1.0 / c.units.length;
   for (std::size_t k = 0; k < results.critical_shapes.size(); ++k)
     if (finite(results.critical_shapes[k]))
@@ -90,6 +94,18 @@ std::string shapes_csv(const Case& c, const CaseResults& results) {
     if (r.status != SolveStatus::kSingular && finite(r.shape))
       append_rows(csv, response_shape_id(c.shape_rpm[k]), r.shape, to_case, to_case);
   }
+  csv.finish();
+}
+
+std::string critical_speed_map_csv(const Case& c, const CaseResults& results) {
+  std::string csv;
+  write_critical_speed_map_csv(c, results, [&csv](std::string_view piece) { csv += piece; });
+  return csv;
+}
+
+std::string shapes_csv(const Case& c, const CaseResults& results) {
+  std::string csv;
+  write_shapes_csv(c, results, [&csv](std::string_view piece) { csv += piece; });
   return csv;
 }
 
@@ -112,6 +128,7 @@ void add_critical_speed_summary(const Case& c,
     j["count_below_limit"] = cs.count_below_limit;
     j["zero_speed_modes"] = cs.zero_speed_modes;
     j["status"] = std::string(to_string(cs.status));
+    if (!cs.note.empty()) j["note"] = cs.note;
     j["text"] =
         fmt::format("{} critical speed{} below {:.0f} rpm", cs.count_below_limit,
                     cs.count_below_limit == 1 ? "" : "s", rad_per_s_to_rpm(cs.search_limit));

@@ -78,6 +78,11 @@ void read_critical_speed_map(const toml::table& root, const std::string& file, C
   const std::int64_t modes = r.optional_integer("modes").value_or(3);
   if (modes < 1 || modes > kMaxMapModes)
     r.fail("modes", fmt::format("= {} must be between 1 and {}", modes, kMaxMapModes));
+  const std::size_t sections = c.rotor.sections.size();
+  if (static_cast<std::size_t>(*points * modes) * std::max<std::size_t>(sections, 50) > kMaxMapWork)
+    s.fail("points", fmt::format("= {} with modes = {} on {} sections is beyond the map's budget, "
+                                 "points x modes x max(sections, 50) <= {}",
+                                 *points, modes, sections, kMaxMapWork));
   CriticalSpeedMapRequest request;
   request.modes = static_cast<int>(modes);
   const std::size_t n = static_cast<std::size_t>(*points);
@@ -86,6 +91,7 @@ void read_critical_speed_map(const toml::table& root, const std::string& file, C
     const double k = i == 0 ? from : i + 1 == n ? to : from * std::pow(to / from, t);
     request.stiffness.push_back(k * c.units.stiffness());
   }
+  s.require_ascending(request.stiffness, "stiffnesses", "N/m");
   c.critical_speed_map = request;
 }
 

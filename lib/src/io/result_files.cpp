@@ -8,6 +8,8 @@
 #include "campbell_summary.hpp"
 #include "critical_speed_summary.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/io/campbell_file.hpp"
+#include "rotor/io/critical_speed_files.hpp"
 #include "rotor/version.hpp"
 
 namespace rotor {
@@ -33,9 +35,11 @@ void write_response_csv(const Case& c, const CaseResults& results, const TextSin
       } else {
         const std::complex<double> x = r.x_at(k, node) * to_case, y = r.y_at(k, node) * to_case;
         const Orbit o = whirl_orbit(x, y);
-        fmt::format_to(out, "{},{},{},{},{},{},{},{},{},{},{}\n", speed, node + 1, o.major, o.minor,
-                       o.angle * 180.0 / kPi, o.whirl, x.real(), x.imag(), y.real(), y.imag(),
-                       to_string(r.status[k]));
+        // -0 (a zero component reached through a negation) is written as 0.
+        const auto z = [](double v) { return v == 0.0 ? 0.0 : v; };
+        fmt::format_to(out, "{},{},{},{},{},{},{},{},{},{},{}\n", z(speed), node + 1, z(o.major),
+                       z(o.minor), z(o.angle * 180.0 / kPi), z(o.whirl), z(x.real()), z(x.imag()),
+                       z(y.real()), z(y.imag()), to_string(r.status[k]));
       }
       if (buffer.size() >= kChunk) {
         sink(std::string_view(buffer.data(), buffer.size()));
@@ -89,7 +93,13 @@ std::string summary_json(const Case& c, const CaseResults& results) {
     if (p.unbounded) {
       peak["major"] = nullptr;
       peak["unbounded"] = true;
-      peak["note"] = "undamped resonance: the response grows without bound at this speed";
+      // Only an undamped (conservative) rotor is called resonant: a damped one is singular at a
+      // mode its damping does not reach, or through an extreme value in the model.
+      peak["note"] = is_conservative(c.rotor)
+                         ? "undamped resonance: the response grows without bound at this speed"
+                         : "the system matrix is numerically singular at this speed although the "
+                           "rotor is damped (a mode its damping does not reach, or an extreme "
+                           "value in the model)";
     } else {
       peak["major"] = p.major * to_case;
       peak["unbounded"] = false;
@@ -100,6 +110,19 @@ std::string summary_json(const Case& c, const CaseResults& results) {
   if (!c.campbell_rpm.empty()) j["campbell"] = campbell_summary(c, results.campbell);
   add_critical_speed_summary(c, results, j);
   return j.dump(2) + "\n";
+}
+
+void write_result_files(const Case& c, const CaseResults& results, const OutputFolder& folder) {
+  const auto streamed = [&](const char* name,
+                            void (*write)(const Case&, const CaseResults&, const TextSink&)) {
+    folder.write_streamed(name, [&](const TextSink& sink) { write(c, results, sink); });
+  };
+  if (!c.sweep_rpm.empty()) streamed("response.csv", write_response_csv);
+  if (!c.campbell_rpm.empty()) streamed("campbell.csv", write_campbell_csv);
+  if (has_critical_speed_map(results))
+    streamed("critical_speed_map.csv", write_critical_speed_map_csv);
+  if (has_shapes(results)) streamed("shapes.csv", write_shapes_csv);
+  folder.write("summary.json", summary_json(c, results));
 }
 
 }  // namespace rotor

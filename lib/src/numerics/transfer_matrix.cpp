@@ -54,12 +54,13 @@ Eigen::Matrix4d field_transfer_matrix(double length,
 
 bool chain_stiffness(const Eigen::Matrix4d& t,
                      Eigen::Matrix4d* stiffness,
-                     Eigen::Matrix<double, 2, 4>* left_forces) {
+                     Eigen::Matrix<double, 2, 4>* left_forces,
+                     double singular_below) {
   const Eigen::Matrix2d a = t.topLeftCorner<2, 2>(), b = t.topRightCorner<2, 2>();
   const Eigen::Matrix2d c = t.bottomLeftCorner<2, 2>(), d = t.bottomRightCorner<2, 2>();
   const double det = b(0, 0) * b(1, 1) - b(0, 1) * b(1, 0);
   const double size = std::abs(b(0, 0) * b(1, 1)) + std::abs(b(0, 1) * b(1, 0));
-  if (!(std::abs(det) > 1e-6 * size)) return false;
+  if (!(std::abs(det) > singular_below * size)) return false;
   Eigen::Matrix2d b_inverse;
   b_inverse << b(1, 1), -b(0, 1), -b(1, 0), b(0, 0);
   b_inverse /= det;

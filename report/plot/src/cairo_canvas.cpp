@@ -15,6 +15,7 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "rotor/plot/control_characters.hpp"
 #include "rotor/plot/theme.hpp"
 
 namespace rotor::plot {
@@ -30,8 +31,10 @@ void replace_all(std::string& s, std::string_view from, std::string_view to) {
 
 // Pango 1.50 sizes <sup>/<sub> from the font's OS/2 metrics, which for DejaVu Sans gives an
 // exponent larger than its base; spell them out as a relative size and shift instead.
+// Control characters other than tab and newline become U+FFFD first: escape_markup already
+// removes them from case text, and a NUL in markup built elsewhere would cut the text short.
 std::string portable_markup(std::string_view markup) {
-  std::string s(markup);
+  std::string s = replace_control_characters(markup, "\t\n");
   replace_all(s, "<sup>", R"(<span size="70%" baseline_shift="superscript">)");
   replace_all(s, "<sub>", R"(<span size="70%" baseline_shift="subscript">)");
   replace_all(s, "</sup>", "</span>");

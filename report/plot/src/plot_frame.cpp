@@ -109,8 +109,11 @@ TextStyle tick_style(HAlign h, VAlign v) {
 
 Domain axis_domain(const Axis& axis, std::span<const double> values, double pad_fraction) {
   if (axis.range) {
-    const Domain d = *axis.range;
-    const bool ok = std::isfinite(d.lo) && std::isfinite(d.hi) && d.lo != d.hi &&
+    // A range narrower than doubles can tick ([1, 1.0000000000000004]) is widened a little
+    // around its centre rather than drawn with ticks that would coincide.
+    const Domain d = widen_to_resolvable(*axis.range);
+    const bool ok = std::isfinite(d.lo) && std::isfinite(d.hi) &&
+                    axis.range->lo != axis.range->hi &&
                     (axis.kind == ScaleKind::kLinear || (d.lo > 0.0 && d.hi > 0.0));
     if (ok) return d;
   }
@@ -302,7 +305,10 @@ void sample_series(const PlotFrame& f, const Series& s, std::vector<Point>& out)
         const Point a = run[i - 1];
         const Point b = run[i];
         const double len = std::hypot(b.x - a.x, b.y - a.y);
-        const int n = std::min(2000, static_cast<int>(len / kStep) + 1);
+        // At most 2000 samples a segment; clamped as a double first, so a non-finite length
+        // cannot reach the integer conversion.
+        const double pieces = std::floor(len / kStep) + 1.0;
+        const int n = pieces >= 1.0 ? static_cast<int>(std::min(pieces, 2000.0)) : 1;
         for (int k = 1; k <= n; ++k) {
           const double t = static_cast<double>(k) / n;
           keep({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});

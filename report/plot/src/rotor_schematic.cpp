@@ -120,7 +120,12 @@ double surface_radius(const RotorOutline& o, double z) {
 void ground(Canvas& canvas, double x, double y, double half_width) {
   const Stroke s{kTheme.text, 0.6, {}};
   canvas.line({x - half_width, y}, {x + half_width, y}, s);
-  for (double hx = x - half_width + 2.0; hx <= x + half_width + 0.01; hx += 3.5) {
+  // Hatches every 3.5 pt: counted up front, so the loop ends whatever `x` is.
+  constexpr double kHatchPitch = 3.5;
+  const int hatches =
+      static_cast<int>(std::floor((2.0 * half_width - 2.0 + 0.01) / kHatchPitch)) + 1;
+  for (int i = 0; i < hatches; ++i) {
+    const double hx = x - half_width + 2.0 + kHatchPitch * i;
     canvas.line({hx, y}, {hx - kGroundHatch * 0.7, y + kGroundHatch}, {kTheme.text, 0.4, {}});
   }
 }

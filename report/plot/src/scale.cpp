@@ -35,10 +35,12 @@ double round_mantissa(double v, bool ceil) {
 }
 
 Domain nice_linear(double lo, double hi, double pad) {
-  if (hi == lo) {
-    const double w = lo == 0.0 ? 1.0 : std::abs(lo) * 0.1;
-    lo -= w;
-    hi += w;
+  if (!resolvable({lo, hi})) {
+    // One value, or values closer than doubles can tick: a tenth of the value either side.
+    const double c = lo + (hi - lo) / 2.0;
+    const double w = c == 0.0 ? 1.0 : std::abs(c) * 0.1;
+    lo = c - w;
+    hi = c + w;
   } else {
     const double span = hi - lo;
     // Zero is sticky: data starting at 0 (speeds, amplitudes) keeps its axis starting at 0.
@@ -71,6 +73,19 @@ Domain nice_log(double lo, double hi, double pad) {
 }
 
 }  // namespace
+
+bool resolvable(Domain d) {
+  if (!std::isfinite(d.lo) || !std::isfinite(d.hi)) return false;
+  const double magnitude = std::max(std::abs(d.lo), std::abs(d.hi));
+  return std::abs(d.hi - d.lo) >= kMinRelativeSpan * magnitude && d.hi != d.lo;
+}
+
+Domain widen_to_resolvable(Domain d) {
+  if (!std::isfinite(d.lo) || !std::isfinite(d.hi) || resolvable(d)) return d;
+  const double c = d.lo + (d.hi - d.lo) / 2.0;
+  const double h = c == 0.0 ? 0.5 : kMinRelativeSpan * std::abs(c);
+  return d.hi < d.lo ? Domain{c + h, c - h} : Domain{c - h, c + h};
+}
 
 Scale::Scale(Domain domain, ScaleKind kind) : domain_(domain), kind_(kind) {
   const double a = transform(domain.lo);

@@ -59,7 +59,7 @@ void draw(const ShapePanels& fig, Canvas& canvas, double width, double height) {
     z_domain = axis_domain(fig.z_axis, zs, 0.0);
   } else if (has_outline) {
     const AxialExtent e = axial_extent(fig.outline);
-    z_domain = {e.z_min, e.z_max};
+    z_domain = widen_to_resolvable({e.z_min, e.z_max});
   } else {
     z_domain = axis_domain(fig.z_axis, zs, 0.0);
   }

@@ -10,9 +10,16 @@ namespace rotor::plot {
 namespace {
 
 constexpr const char* kMinus = "\u2212";
-// Beyond this many ticks something is wrong with the range (step underflow); give up rather
-// than loop or allocate without bound.
-constexpr double kMaxTicks = 2000.0;
+// At most this many majors, and at most this many minors, on one axis. Every tick loop runs over
+// an integer count computed up front and checked against it: a range the locator cannot tick
+// sensibly (a step that underflowed against the magnitude, an absurdly long axis) gets no ticks
+// rather than a loop or an allocation without bound. A 1000-point axis at the 5-point minimum
+// minor spacing needs 200.
+constexpr double kMaxTicks = 500.0;
+// Tick values are k x step for integers k; beyond this |k| consecutive integers stop being
+// exactly representable (2^53) and k + 1 == k, so a larger index means the step is below what
+// doubles resolve at the range's magnitude.
+constexpr double kMaxTickIndex = 1e15;
 // Minor ticks closer than this (points) would blur into a thick line.
 constexpr double kMinMinorSpacing = 5.0;
 // Log minors 2..9 need this much room per decade; below it only decades are marked.
@@ -27,26 +34,43 @@ std::string with_true_minus(const std::string& s) {
 
 int floor_div(int a, int b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0); }
 
+// The integer indices k with k x step in [lo - tol, hi + tol]: `first` and a count, which is 0
+// when there are none or when they cannot be counted exactly (more than kMaxTicks, or indices
+// past kMaxTickIndex).
+struct IndexRange {
+  double first = 0.0;
+  int count = 0;
+};
+
+IndexRange indices(double lo, double hi, double step, double tol) {
+  const double first = std::ceil((lo - tol) / step);
+  const double last = std::floor((hi + tol) / step);
+  if (!std::isfinite(first) || !std::isfinite(last)) return {};
+  if (std::max(std::abs(first), std::abs(last)) > kMaxTickIndex) return {};
+  const double count = last - first + 1.0;
+  if (!(count >= 1.0 && count <= kMaxTicks)) return {};
+  return {first, static_cast<int>(count)};
+}
+
 // Majors (and minors when `minor_step` > 0) at integer multiples of the steps, so values carry
 // no accumulated rounding error.
 std::vector<Tick> multiples(double lo, double hi, double step, double minor_step, int exponent) {
   std::vector<Tick> ticks;
   const double tol = step * 1e-9;
-  const double first = std::ceil((lo - tol) / step);
-  const double last = std::floor((hi + tol) / step);
-  if (!(last - first < kMaxTicks)) return ticks;
+  const IndexRange major = indices(lo, hi, step, tol);
+  if (major.count == 0) return ticks;
   const double scale = std::pow(10.0, -exponent);
   const double label_step = step * scale;
-  const double per_major = minor_step > 0.0 ? std::round(step / minor_step) : 1.0;
-  const double minor_first = minor_step > 0.0 ? std::ceil((lo - tol) / minor_step) : 1.0;
-  const double minor_last = minor_step > 0.0 ? std::floor((hi + tol) / minor_step) : 0.0;
-  for (double k = first; k <= last; k += 1.0) {
-    double v = k * step;
+  for (int i = 0; i < major.count; ++i) {
+    double v = (major.first + i) * step;
     if (std::abs(v) < tol) v = 0.0;
     ticks.push_back({v, true, true, format_linear(v * scale, label_step)});
   }
-  if (minor_last - minor_first < kMaxTicks) {
-    for (double k = minor_first; k <= minor_last; k += 1.0) {
+  if (minor_step > 0.0) {
+    const double per_major = std::round(step / minor_step);
+    const IndexRange minor = indices(lo, hi, minor_step, tol);
+    for (int i = 0; i < minor.count; ++i) {
+      const double k = minor.first + i;
       if (std::fmod(std::abs(k), per_major) == 0.0) continue;
       ticks.push_back({k * minor_step, false, false, {}});
     }
@@ -127,9 +151,11 @@ std::vector<Tick> locate_log10(double lo, double hi, double length, double spaci
   }
 
   std::vector<Tick> ticks;
+  // Finite positive doubles span about 632 decades (4.9e-324 to 1.8e308), which bounds the
+  // decade loops below; the check only guards the conversions.
   const int e_lo = static_cast<int>(std::floor(l0 + 1e-9));
   const int e_hi = static_cast<int>(std::ceil(l1 - 1e-9));
-  if (e_hi - e_lo > 4000) return {};
+  if (e_hi - e_lo > 700) return {};
   int labelled = 0;
   for (int e = e_lo; e <= e_hi; ++e) {
     const double v = std::pow(10.0, e);
@@ -150,7 +176,7 @@ std::vector<Tick> locate_log10(double lo, double hi, double length, double spaci
       ++labelled;
     }
   }
-  if (step == 1 && per_decade >= kMinDecadeForMinors) {
+  if (step == 1 && per_decade >= kMinDecadeForMinors && (e_hi - e_lo + 1) * 8 <= kMaxTicks) {
     // Fewer than two decade labels: label minors wherever they fit. A short range with room
     // to spare (two decades at most): label the 2s and 5s too, as engineers read 2000 and
     // 5000 rpm off a speed axis.

@@ -215,7 +215,11 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
         for (const VerticalMarker& vm : chart.markers) {
           if (!marker_visible(f, vm)) continue;
           const double px = f.to_canvas(vm.x, f.y.from_unit(0.5)).x;
-          for (double y = a.y; y <= a.bottom(); y += 3.0) obstacles.push_back({px, y});
+          // A point every 3 pt down the line: an integer count, so a huge or non-finite
+          // coordinate cannot stall the loop (y += 3 stops changing y past 2^53 pt).
+          const double spaced = std::floor(a.height / 3.0) + 1.0;
+          const int count = spaced >= 1.0 ? static_cast<int>(std::min(spaced, 2000.0)) : 0;
+          for (int k = 0; k < count; ++k) obstacles.push_back({px, a.y + 3.0 * k});
         }
         // Corners first, then the other positions of a 5 x 5 grid, edges before the middle:
         // the first position hiding nothing wins.

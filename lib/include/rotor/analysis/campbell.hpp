@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "rotor/analysis/eigen_analysis.hpp"
@@ -12,7 +13,11 @@ namespace rotor {
 // of spin speeds. Each speed keeps its lowest `modes` modes; mode k is the k-th lowest at the
 // first speed and is then followed from speed to speed by its shape (MAC, campbell.cpp), so that
 // it keeps its number through crossings of frequencies (a mode leaving the kept set hands its
-// number to the one entering).
+// number to the one entering). Where the shapes at two neighbouring speeds do not pair clearly
+// (a coarse grid), the interval is subdivided until they do; a degenerate pair (the forward and
+// backward modes of an isotropic rotor at rest, whose computed shapes are arbitrary mixes) is
+// followed by its shapes just beside that speed. The result therefore does not depend on how
+// coarse the grid is, except in how many points it draws.
 struct CampbellDiagram {
   std::vector<DampedModes> points;  // one per spin speed, in the order requested
 
@@ -38,6 +43,10 @@ struct CampbellDiagram {
     bool refined = false;
   };
   std::vector<InstabilityOnset> instabilities;  // ascending speed
+
+  // Empty when every mode was followed unambiguously; otherwise why not, for a user (the
+  // crossings and onsets are then not vouched for).
+  std::string warning;
 
   // Number of (speed, mode) points whose mode is unstable.
   std::size_t unstable_point_count() const;

@@ -1,10 +1,13 @@
 #pragma once
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "rotor/model/mesh.hpp"
 #include "rotor/model/rotor.hpp"
+#include "rotor/numerics/chain_member.hpp"
 #include "rotor/numerics/symmetric_band_matrix.hpp"
 
 namespace rotor {
@@ -34,9 +37,14 @@ enum class CriticalSpeedStatus {
   // Fewer than `count` critical speeds exist below the search limit (the rotor has no mass, or
   // the count asks for speeds where the element functions are no longer evaluated, x > 1e3).
   kCountNotReached,
+  // The count could not be certified at some speed of the search (CriticalSpeedSolver below:
+  // two members of very different stiffness meet at a node that carries a point effect, or the
+  // count stayed on a singularity after every nudge): the listed speeds may be wrong.
+  kUncertain,
 };
 
-std::string_view to_string(CriticalSpeedStatus status);  // "ok", "count_not_reached"
+// "ok", "count_not_reached", "uncertain"
+std::string_view to_string(CriticalSpeedStatus status);
 
 // Undamped forward synchronous critical speeds: plain data.
 struct CriticalSpeeds {
@@ -52,6 +60,8 @@ struct CriticalSpeeds {
   // not critical speeds and are not listed.
   int zero_speed_modes = 0;
   CriticalSpeedStatus status = CriticalSpeedStatus::kOk;
+  // With kUncertain: why, in one sentence for a user (empty otherwise).
+  std::string note;
 };
 
 // The undamped forward synchronous whirl of a rotor, reduced to one real symmetric plane, and the
@@ -72,15 +82,28 @@ struct CriticalSpeeds {
 // exactly (the count is then that of the constrained structure, as Wittrick-Williams allows).
 //
 // Count. The number of critical speeds below Omega is J(Omega) = J0 + s(D(Omega)): J0 the sum over
-// elements of their clamped-clamped natural frequencies below Omega (closed form,
-// clamped_clamped_count_below) and s the number of negative pivots of D (Sylvester). This holds
-// for the exact (infinite-dimensional) model: condensing each element's interior onto its end
-// DOFs is a congruence of the full model, whose interior block is singular only at the element
-// poles. It holds even when (I_T - I_P) < 0 makes the inertia indefinite, because the static
-// stiffness is positive definite: K - Omega^2 M ~ I - Omega^2 K^{-1/2} M K^{-1/2}, whose negative
-// eigenvalues are exactly the positive Omega_k^2 below Omega^2. J is therefore a non-decreasing
-// step function that jumps by the multiplicity at each critical speed, and bisection on it
-// finds every one of them, however close together or near element poles.
+// the members of their clamped-clamped natural frequencies below Omega and s the number of
+// negative pivots of D (Sylvester). This holds for the exact (infinite-dimensional) model:
+// condensing each member's interior onto its end DOFs is a congruence of the full model, whose
+// interior block is singular only at the member poles. It holds even when (I_T - I_P) < 0 makes
+// the inertia indefinite, because the static stiffness is positive definite: K - Omega^2 M ~
+// I - Omega^2 K^{-1/2} M K^{-1/2}, whose negative eigenvalues are exactly the positive Omega_k^2
+// below Omega^2. J is therefore a non-decreasing step function that jumps by the multiplicity at
+// each critical speed, and bisection on it finds every one of them.
+//
+// Members. J is the same for any subdivision of the shaft into members, so the count chooses,
+// at every trial speed, the members that keep D well conditioned: each bay between nodes that
+// carry a disk or a bearing (or end the shaft) is cut into the fewest members of equal frequency
+// parameter x = lambda L <= kMaxTransferX (transfer_matrix.hpp), wherever the sections' own
+// boundaries fall, and each member is joined from its pieces through transfer matrices
+// (chain_member.hpp, which also counts its J0). A short section therefore never stands alone
+// between long ones: assembled as an element of its own, its stiffness E I / L^3 (1e19 N/m for
+// 30 um of a 50 mm steel shaft) would enter the pivots of its neighbours with a rounding of
+// eps E I / L^3 (1e3 N/m, a spurious spring to ground), enough to move a critical speed by
+// 1e-4 and, at 1 um, to change which modes are counted. What cannot be joined is two members of
+// very different stiffness on either side of a point effect (a bay of 1 um between a disk and a
+// bearing): the count then carries that rounding, estimated as eps times the ratio of the two
+// members' end stiffnesses; above kMaxStiffnessContrast the result is marked kUncertain.
 //
 // Bearings tabulated against speed take their coefficients at the trial speed (held outside the
 // table); the count is then that of the frozen-coefficient rotor at that speed, and critical
@@ -101,10 +124,25 @@ class CriticalSpeedSolver {
   std::size_t reduced_dof_count() const { return reduced_count_; }
 
   // J(Omega): the number of critical speeds (and zero-speed modes) strictly below spin_speed
-  // [rad/s] (> 0). When spin_speed sits on an element pole or gives an unreliable pivot, J is
+  // [rad/s] (> 0). When spin_speed sits on a member pole or gives an unreliable pivot, J is
   // evaluated at a speed moved up by a relative 1e-11, doubled up to ten times (at most ~1e-8 in
-  // all): J is a step function, and only its steps' positions matter, to that tolerance.
+  // all): J is a step function, and only its steps' positions matter, to that tolerance. A count
+  // that stays unreliable after every nudge, or that crosses a stiffness contrast above
+  // kMaxStiffnessContrast, makes uncertain() true.
   int count_below(double spin_speed);
+
+  // True once any count so far could not be certified (see the class comment); the reason is in
+  // uncertainty().
+  bool uncertain() const { return !uncertainty_.empty(); }
+  const std::string& uncertainty() const { return uncertainty_; }
+
+  // Members the count used at its last trial speed (for tests).
+  std::size_t member_count() const { return members_.size(); }
+
+  // The largest ratio of two members' end stiffnesses at a shared node that a count accepts as
+  // certain: its rounding moves a critical speed by about eps times this ratio (~1e-9), the
+  // accuracy the critical speeds are promised to. (Thesis case 3's overhung disks reach 1.8e5.)
+  static constexpr double kMaxStiffnessContrast = 1e7;
 
   // Zero-speed (rigid-body) modes: J just above zero.
   int zero_speed_modes();
@@ -127,6 +165,12 @@ class CriticalSpeedSolver {
   long reduced_index(std::size_t planar_dof) const { return reduced_[planar_dof]; }
 
  private:
+  // A member of the count: pieces_[first_piece .. end_piece) between count nodes k and k + 1.
+  struct Member {
+    std::size_t first_piece = 0, end_piece = 0;
+  };
+
+  void build_members(double spin_speed);
   int raw_count(double spin_speed, bool* reliable);
   void bisect(double a, int count_a, double b, int count_b, int wanted, std::vector<double>& out);
 
@@ -137,6 +181,18 @@ class CriticalSpeedSolver {
   std::size_t reduced_count_ = 0;
   int zero_speed_modes_ = -1;  // computed on first use
   SymmetricBandMatrix matrix_;
+  // Speed-independent data of the count: per mesh element x / sqrt(Omega) [s^(1/2)]; per mesh node
+  // whether a disk or bearing acts there (or the shaft ends), so that it must stay a count node.
+  std::vector<double> x_per_root_omega_;
+  std::vector<bool> point_node_;
+  // The count's workspace at its last trial speed.
+  std::vector<UniformPiece> pieces_;
+  std::vector<Member> members_;
+  std::vector<long> count_node_of_mesh_node_;  // -1 where a mesh node is inside a member
+  std::vector<long> count_reduced_;            // count planar DOF -> reduced index or -1
+  std::vector<double> slope_scale_;            // per count node: the factor of its slope DOF [m]
+  std::optional<SymmetricBandMatrix> count_matrix_;
+  std::string uncertainty_;
 };
 
 // The critical speeds `request` asks for: a convenience over CriticalSpeedSolver::find.

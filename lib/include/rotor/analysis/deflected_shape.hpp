@@ -1,5 +1,6 @@
 #pragma once
 #include <complex>
+#include <cstddef>
 #include <vector>
 
 #include "rotor/analysis/critical_speeds.hpp"
@@ -20,12 +21,25 @@ struct DeflectedShape {
 // shared ends written once.
 inline constexpr int kShapeIntervalsPerElement = 32;
 
+// At most this many points per shape, whatever the subdivision: a shape's memory and its rows in
+// shapes.csv are bounded (one section of 1e6 elements would otherwise be 3.3e7 points, 2 GB of
+// CSV per shape). README "Limits" and docs/case-file.md state it.
+inline constexpr std::size_t kMaxShapePoints = 2000;
+
 // Samples the shape whose mesh DOFs (4 per mesh node, conventions.hpp) are `dofs`, in harmonic
 // motion at whirl_frequency [rad/s], `intervals` intervals per part of each element
-// (Element::parts: a whole-section element is sampled as its subdivisions would be). Returns
-// false, leaving
-// `shape` empty, when an element is at one of its clamped-clamped poles (its interior is then not
-// fixed by its ends; subdivide it).
+// (Element::parts: a whole-section element is sampled as its subdivisions would be), within
+// kMaxShapePoints points in all. With P parts and E elements in all, and B = kMaxShapePoints - 1
+// intervals to spend:
+//   intervals * P <= B: `intervals` per part (every case of a few dozen elements);
+//   P <= B:             floor(B / P) per part, so every part's ends are still points;
+//   E <= B:             1 + floor((B - E) * parts / P) per element: every element end (every
+//                       node) is a point, the rest spread in proportion to the parts;
+//   otherwise:          kMaxShapePoints points evenly spaced in z from the first node to the
+//                       last.
+// Element ends are the nodes' positions exactly. Returns false, leaving `shape` empty, when an
+// element is at one of its clamped-clamped poles (its interior is then not fixed by its ends;
+// subdivide it).
 bool sample_deflected_shape(const Mesh& mesh,
                             const std::vector<std::complex<double>>& dofs,
                             double whirl_frequency,

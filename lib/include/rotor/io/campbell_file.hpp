@@ -3,6 +3,7 @@
 
 #include "rotor/case_results.hpp"
 #include "rotor/io/case_file.hpp"
+#include "rotor/io/output_folder.hpp"
 
 namespace rotor {
 
@@ -13,5 +14,7 @@ namespace rotor {
 // kUnstableLogDecrement). A speed whose eigen solve failed has one row with mode and values
 // empty and the EigenStatus as status (no NaN or infinity is ever written).
 std::string campbell_csv(const Case& c, const CaseResults& results);
+// The same text streamed to `sink` in pieces (OutputFolder::write_streamed).
+void write_campbell_csv(const Case& c, const CaseResults& results, const TextSink& sink);
 
 }  // namespace rotor

@@ -3,6 +3,7 @@
 
 #include "rotor/case_results.hpp"
 #include "rotor/io/case_file.hpp"
+#include "rotor/io/output_folder.hpp"
 
 namespace rotor {
 
@@ -11,6 +12,8 @@ namespace rotor {
 // stiffness in the case's stiffness unit (lbf/in or N/m), mode 1-based in ascending speed. The
 // map's asymptotes (all bearings rigid; free-free) are in summary.json, "critical_speed_map".
 std::string critical_speed_map_csv(const Case& c, const CaseResults& results);
+// The same text streamed to `sink` in pieces (OutputFolder::write_streamed).
+void write_critical_speed_map_csv(const Case& c, const CaseResults& results, const TextSink& sink);
 
 // shapes.csv: the sampled shapes, one row per point (deflected_shape.hpp):
 //   id,z,x_re,x_im,y_re,y_im
@@ -20,6 +23,8 @@ std::string critical_speed_map_csv(const Case& c, const CaseResults& results);
 // speed, in the case's length unit. A shape that could not be computed (a singular undamped
 // response) has no rows; summary.json "shapes" says why.
 std::string shapes_csv(const Case& c, const CaseResults& results);
+// The same text streamed to `sink` in pieces: memory stays bounded however many shapes.
+void write_shapes_csv(const Case& c, const CaseResults& results, const TextSink& sink);
 
 // The ids above.
 std::string critical_shape_id(std::size_t mode_index);  // 0-based index -> "critical-1"

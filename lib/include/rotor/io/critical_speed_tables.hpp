@@ -15,6 +15,11 @@ inline constexpr int kMaxCriticalSpeedCount = 1000;
 inline constexpr int kMaxMapModes = 50;
 inline constexpr int kMaxMapPoints = 10'000;
 inline constexpr std::size_t kMaxShapes = 1000;
+// A map's cost grows as points x modes x sections (each critical speed is a Wittrick-Williams
+// bisection over every section; below about 50 sections a fixed cost per speed dominates): about
+// 17 us per unit of points x modes x max(sections, 50) on the 2-core reference machine, so this
+// budget is about ten minutes. It admits every map of a rotor of up to 50 sections.
+inline constexpr std::size_t kMaxMapWork = 30'000'000;
 
 // Fills c.critical_speeds, c.critical_speed_map and c.shape_rpm from the three tables, checked
 // against c.rotor: bearing_stiffness is required when a bearing is anisotropic (kxx != kyy), and

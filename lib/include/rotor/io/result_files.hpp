@@ -20,8 +20,19 @@ void write_response_csv(const Case& c, const CaseResults& results, const TextSin
 
 // summary.json: case name, title, units, program version, sweep, per-speed status counts and
 // singular speeds, and the refined response peaks {node, speed_rpm, major, unbounded}
-// (major is null, with a note, for an unbounded undamped resonance).
+// (major is null, with a note, for an unbounded peak at a singular point).
 std::string summary_json(const Case& c, const CaseResults& results);
+
+// Every result file of a case, written into `folder` (not committed), each file streamed so that
+// memory stays bounded whatever its size:
+//   response.csv            with a [sweep]
+//   campbell.csv            with a [campbell] table
+//   critical_speed_map.csv  with a [critical_speed_map] table
+//   shapes.csv              with critical speeds or [[shape]] speeds (shapes to write)
+//   summary.json            always; it names the files above
+// The one writer of result files: `run`, `plot` and `report` all call it, so the three write the
+// same result files, byte for byte, from the same results.
+void write_result_files(const Case& c, const CaseResults& results, const OutputFolder& folder);
 
 // The program version (git describe at configure time).
 std::string program_version();

@@ -2,6 +2,7 @@
 #include <toml++/toml.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <span>
@@ -19,11 +20,30 @@ struct SourceText {
   std::string text;
 };
 
-// Reads `path`; rejects a missing or unreadable file and one over `max_bytes`.
+// Reads `path`; rejects a missing or unreadable file, a folder and one over `max_bytes`. It never
+// blocks in open: a named pipe (FIFO) is read from a writer that already has it open, and one
+// without a writer reads as empty (an error) instead of waiting for ever. A pipe with a writer
+// (`cat case.toml | rotor run /dev/stdin`) and a device are read up to the cap.
 SourceText read_source(const std::string& path, std::size_t max_bytes = 8u << 20);
 
-// Parses TOML, turning toml++'s parse errors into InputError at their position.
+// At most this many parts in a TOML key, counting those of the tables it is in: a table header
+// [a.b.c] has 3, a dotted key d.e = 1 under it 5, and a key inside an inline table adds those of
+// the key holding it. toml++ 3.3 recurses once per part and overflows the stack at about 30 000
+// (SIGSEGV on an 80 KB file); no case file or report definition needs more than a few.
+inline constexpr std::size_t kMaxKeyParts = 64;
+
+// Parses TOML, turning toml++'s parse errors into InputError at their position. Before parsing,
+// an O(n) pre-scan rejects a key of more than kMaxKeyParts parts at the key; after it, a string
+// holding a control character other than tab and newline (U+0000-U+0008, U+000B-U+001F,
+// U+007F, U+0080-U+009F) is an error at the string: reports and figures would carry it raw.
 toml::table parse_toml(const SourceText& source);
+
+// Refuses `file` (named inside `folder`) when it resolves, through symbolic links, to a place
+// outside `folder` (or its subfolders): an InputError at `where` that names only `file`, never
+// what is at the link's target.
+void require_inside_folder(const std::filesystem::path& file,
+                           const std::filesystem::path& folder,
+                           const SourceLocation& where);
 
 // The table under `key` of `root` (written [key]), or nullptr when absent; another type there is
 // an InputError.
@@ -81,6 +101,12 @@ class TableReader {
   // Range checks on a value already read from `key`; they fail at the key's value.
   void require_positive(std::string_view key, double value);
   void require_non_negative(std::string_view key, double value);
+  // Fails at the table unless `values`, generated from its from/to/step/points (`what`: "speeds",
+  // in `unit`: "rpm"), are strictly ascending as doubles: a step finer than a double resolves
+  // at these values repeats them (from = 1e17, step = 1 gives runs of 51 equal speeds).
+  void require_ascending(const std::vector<double>& values,
+                         std::string_view what,
+                         std::string_view unit) const;
 
   // Fails at `key`'s value (or the table when the key is absent) with "where.key: message".
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;

@@ -37,12 +37,14 @@ Eigen::Matrix4d field_transfer_matrix(double length,             // L [m]
 // F1 = Q(0), M1 = -M(0), F2 = -Q(L), M2 = M(L) (integration by parts of the virtual work
 // E I w'' dw''). With t = [A B; C D] in 2 x 2 blocks, the end moments and shears are
 //   (M, Q)(0) = B^-1 (d(L) - A d(0)),   (M, Q)(L) = C d(0) + D (M, Q)(0),   d = (w, w').
-// Returns false, leaving `stiffness` unset, when B is singular to within a relative 1e-6: the
-// chain is at (or near) a natural frequency with both ends clamped, where its stiffness is
-// infinite. `left_forces`, if given, receives the 2 x 4 map from (d(0), d(L)) to (M, Q)(0), with
-// which the state anywhere inside the chain follows from its end displacements.
+// Returns false, leaving `stiffness` unset, when B is singular to within `singular_below`
+// (|det B| relative to |b00 b11| + |b01 b10|): the chain is at (or near) a natural frequency with
+// both ends clamped, where its stiffness is infinite. `left_forces`, if given, receives the 2 x 4
+// map from (d(0), d(L)) to (M, Q)(0), with which the state anywhere inside the chain follows from
+// its end displacements.
 bool chain_stiffness(const Eigen::Matrix4d& t,
                      Eigen::Matrix4d* stiffness,
-                     Eigen::Matrix<double, 2, 4>* left_forces = nullptr);
+                     Eigen::Matrix<double, 2, 4>* left_forces = nullptr,
+                     double singular_below = 1e-6);
 
 }  // namespace rotor

@@ -22,7 +22,8 @@ struct AxisTicks {
 // spacing of a y axis. Shared by every Cartesian panel so all figures tick alike.
 AxisTicks axis_ticks(const Axis& axis, const Scale& scale, double length, bool vertical);
 
-// The domain of `axis`: its fixed range, else `nice_domain` of `values` with `pad_fraction`.
+// The domain of `axis`: its fixed range (widened around its centre when narrower than doubles
+// can tick: widen_to_resolvable), else `nice_domain` of `values` with `pad_fraction`.
 Domain axis_domain(const Axis& axis, std::span<const double> values, double pad_fraction);
 
 // A rectangular plot area with its two scales: the common part of chart, shape and orbit

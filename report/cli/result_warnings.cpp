@@ -1,0 +1,76 @@
+#include "result_warnings.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "exit_codes.hpp"
+#include "rotor/conventions.hpp"
+
+namespace rotor::cli {
+namespace {
+
+// Why speeds of the sweep are singular, in words true of this rotor. Only a conservative rotor
+// (is_conservative: no damping, symmetric stiffness) is singular exactly at its critical speeds;
+// a damped one is singular only at a mode its damping does not reach (a damper at a node of the
+// mode, damping-only bearings at rest) or through an extreme value in the model, so only what
+// was found is said: the speeds and the smallest reciprocal condition number. Text to follow
+// "N of M speeds are singular".
+std::string singular_cause(const Case& c, const UnbalanceResponse& r) {
+  if (is_conservative(c.rotor)) return " (an undamped system driven exactly at a critical speed)";
+  constexpr std::size_t kListed = 5;
+  double smallest = 1.0;
+  std::vector<std::string> speeds;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < r.status.size(); ++k) {
+    if (r.status[k] != SolveStatus::kSingular) continue;
+    if (k < r.rcond.size()) smallest = std::min(smallest, r.rcond[k]);
+    if (++count <= kListed) speeds.push_back(fmt::format("{:.6g}", c.sweep_rpm[k]));
+  }
+  return fmt::format(
+      ": the system matrix is numerically singular at {}{} rpm (smallest reciprocal condition "
+      "number {:.1e}; singular below {:.0e}) although the rotor is damped (a mode its damping "
+      "does not reach, or an extreme value in the model)",
+      fmt::join(speeds, ", "), count > kListed ? fmt::format(" and {} more", count - kListed) : "",
+      smallest, kSingularRcond);
+}
+
+}  // namespace
+
+int warn_about_results(const Case& c, const CaseResults& results) {
+  int code = kSuccess;
+  for (const CampbellDiagram::InstabilityOnset& u : results.campbell.instabilities)
+    fmt::print(stderr,
+               "rotor: warning: mode {} is unstable (negative log decrement) from {:.1f} rpm, "
+               "whirling {} at {:.1f} rpm; see campbell.csv and summary.json\n",
+               u.mode + 1, rad_per_s_to_rpm(u.spin_speed),
+               u.whirl > 0   ? "forward"
+               : u.whirl < 0 ? "backward"
+                             : "planar",
+               rad_per_s_to_rpm(u.whirl_frequency));
+  if (!results.campbell.warning.empty()) {
+    fmt::print(stderr, "rotor: warning: Campbell diagram: {}\n", results.campbell.warning);
+    code = kNumericalFailure;
+  }
+  if (results.critical_speeds &&
+      results.critical_speeds->status == CriticalSpeedStatus::kUncertain) {
+    fmt::print(stderr,
+               "rotor: warning: the critical speeds are uncertain: {}; they are written with "
+               "status \"uncertain\" in summary.json\n",
+               results.critical_speeds->note);
+    code = kNumericalFailure;
+  }
+  if (const std::size_t singular = results.response.singular_count(); singular > 0) {
+    fmt::print(stderr,
+               "rotor: warning: {} of {} speeds are singular{}; their rows in response.csv are "
+               "empty, see summary.json\n",
+               singular, c.sweep_rpm.size(), singular_cause(c, results.response));
+    code = kNumericalFailure;
+  }
+  return code;
+}
+
+}  // namespace rotor::cli
