@@ -14,28 +14,36 @@ namespace rotor::cli {
 namespace {
 
 // Why speeds of the sweep are singular, in words true of this rotor. Only a conservative rotor
-// (is_conservative: no damping, symmetric stiffness) is singular exactly at its critical speeds;
-// a damped one is singular only at a mode its damping does not reach (a damper at a node of the
-// mode, damping-only bearings at rest) or through an extreme value in the model, so only what
-// was found is said: the speeds and the smallest reciprocal condition number. Text to follow
-// "N of M speeds are singular".
+// (is_conservative: no damping, symmetric stiffness) is singular exactly at its critical speeds,
+// each an isolated speed of the sweep; a damped one is singular only at a mode its damping does
+// not reach (a damper at a node of the mode, damping-only bearings at rest) or through an extreme
+// value in the model, and a run of singular speeds is numerical whatever the damping (a very
+// short section between two point effects, an extreme value). So a resonance is named only for
+// isolated singular speeds of a conservative rotor; otherwise what was found is said: the speeds
+// and the smallest reciprocal condition number. Text to follow "N of M speeds are singular".
 std::string singular_cause(const Case& c, const UnbalanceResponse& r) {
-  if (is_conservative(c.rotor)) return " (an undamped system driven exactly at a critical speed)";
   constexpr std::size_t kListed = 5;
   double smallest = 1.0;
   std::vector<std::string> speeds;
   std::size_t count = 0;
+  bool isolated = true;
   for (std::size_t k = 0; k < r.status.size(); ++k) {
     if (r.status[k] != SolveStatus::kSingular) continue;
+    if (k + 1 < r.status.size() && r.status[k + 1] == SolveStatus::kSingular) isolated = false;
     if (k < r.rcond.size()) smallest = std::min(smallest, r.rcond[k]);
     if (++count <= kListed) speeds.push_back(fmt::format("{:.6g}", c.sweep_rpm[k]));
   }
+  const bool conservative = is_conservative(c.rotor);
+  if (conservative && isolated) return " (an undamped system driven exactly at a critical speed)";
   return fmt::format(
       ": the system matrix is numerically singular at {}{} rpm (smallest reciprocal condition "
-      "number {:.1e}; singular below {:.0e}) although the rotor is damped (a mode its damping "
-      "does not reach, or an extreme value in the model)",
+      "number {:.1e}; singular below {:.0e}){}",
       fmt::join(speeds, ", "), count > kListed ? fmt::format(" and {} more", count - kListed) : "",
-      smallest, kSingularRcond);
+      smallest, kSingularRcond,
+      conservative ? ", at more than isolated speeds, so not only at critical speeds (an extreme "
+                     "value in the model, such as a very short section between two point effects)"
+                   : " although the rotor is damped (a mode its damping does not reach, or an "
+                     "extreme value in the model)");
 }
 
 }  // namespace

@@ -58,8 +58,9 @@ std::vector<std::size_t> bode_stations(const Case& c) {
   return chosen;
 }
 
-CriticalSpeeds case_critical_speeds(const Case& c) {
+CriticalSpeeds case_critical_speeds(const Case& c, const CaseResults& results) {
   if (c.one_mass) return {};
+  if (results.critical_speeds) return *results.critical_speeds;  // what the case asked for
   CriticalSpeedRequest request;
   if (!c.sweep_rpm.empty()) {
     request.max_spin_speed = rpm_to_rad_per_s(1.25 * c.sweep_rpm.back());

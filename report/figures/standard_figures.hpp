@@ -23,10 +23,11 @@ struct StandardFigure {
 // within 1 % of each other are one peak (the same mode seen from several stations).
 std::vector<double> distinct_peak_speeds(const CaseResults& results);
 
-// The undamped critical speeds the case's figures and design report show: every one below 1.25
-// times the top of the sweep (at most 8), or the first 4 without a sweep. Empty for a one-mass
-// case.
-CriticalSpeeds case_critical_speeds(const Case& c);
+// The undamped critical speeds the case's figures and design report show: those the case asks
+// for in [critical_speeds] (results.critical_speeds, the same numbers as summary.json); without
+// that table every one below 1.25 times the top of the sweep (at most 8), or the first 4 without
+// a sweep. Empty for a one-mass case.
+CriticalSpeeds case_critical_speeds(const Case& c, const CaseResults& results);
 
 // At most this many Bode figures per case (README "Limits"): a rotor of 1001 stations would
 // otherwise draw 1001 of them.

@@ -195,7 +195,7 @@ BuiltReport build_design_report(const Case& c,
   const std::string file = std::filesystem::path(c.path).filename().string();
   doc.facts.push_back({"Case file", fmt::format("{} ({})", file, case_file_hash)});
 
-  const CriticalSpeeds critical = figures::case_critical_speeds(c);
+  const CriticalSpeeds critical = figures::case_critical_speeds(c, results);
   std::vector<figures::StandardFigure> standard = figures::standard_figures(c, results, critical);
   const auto blocks_of = [&](figures::StandardFigure::Kind kind) {
     std::vector<Block> blocks;

@@ -284,13 +284,22 @@ int CriticalSpeedSolver::raw_count(double spin_speed, bool* reliable) {
   }
   const InertiaCount inertia = d.inertia();
   *reliable = inertia.reliable;
-  if (contrast > kMaxStiffnessContrast && uncertainty_.empty())
-    uncertainty_ = fmt::format(
-        "two shaft members of stiffness ratio {:.1e} meet at a node that carries a disk or "
+  if (contrast > kMaxStiffnessContrast) max_contrast_ = std::max(max_contrast_, contrast);
+  return j0 + inertia.negative;
+}
+
+std::string CriticalSpeedSolver::uncertainty() const {
+  std::string why;
+  if (max_contrast_ > kMaxStiffnessContrast)
+    why = fmt::format(
+        "two shaft members of stiffness ratio up to {:.1e} meet at a node that carries a disk or "
         "bearing (a very short section between two such nodes); the count's rounding, about "
         "{:.0e} relative, may move or miss a critical speed",
-        contrast, kEpsilon * contrast);
-  return j0 + inertia.negative;
+        max_contrast_, kEpsilon * max_contrast_);
+  if (stuck_at_ > 0.0)
+    why += fmt::format("{}the count stayed singular within a relative 1e-8 above {:.10g} rad/s",
+                       why.empty() ? "" : "; ", stuck_at_);
+  return why;
 }
 
 int CriticalSpeedSolver::count_below(double spin_speed) {
@@ -304,9 +313,7 @@ int CriticalSpeedSolver::count_below(double spin_speed) {
     w = spin_speed * (1.0 + step);
     step *= 2.0;
   }
-  if (uncertainty_.empty())
-    uncertainty_ = fmt::format(
-        "the count stayed singular within a relative 1e-8 above {:.10g} rad/s", spin_speed);
+  if (stuck_at_ == 0.0) stuck_at_ = spin_speed;
   return count;  // still unreliable after every nudge: the best available, marked uncertain
 }
 
@@ -405,7 +412,7 @@ CriticalSpeeds CriticalSpeedSolver::find(double max_spin_speed, int count) {
   bisect(0.0, zero, top, count_top, wanted, result.spin_speeds);
   if (uncertain()) {
     result.status = CriticalSpeedStatus::kUncertain;
-    result.note = uncertainty_;
+    result.note = uncertainty();
   }
   return result;
 }

@@ -133,8 +133,8 @@ class CriticalSpeedSolver {
 
   // True once any count so far could not be certified (see the class comment); the reason is in
   // uncertainty().
-  bool uncertain() const { return !uncertainty_.empty(); }
-  const std::string& uncertainty() const { return uncertainty_; }
+  bool uncertain() const { return max_contrast_ > kMaxStiffnessContrast || stuck_at_ > 0.0; }
+  std::string uncertainty() const;
 
   // Members the count used at its last trial speed (for tests).
   std::size_t member_count() const { return members_.size(); }
@@ -192,7 +192,8 @@ class CriticalSpeedSolver {
   std::vector<long> count_reduced_;            // count planar DOF -> reduced index or -1
   std::vector<double> slope_scale_;            // per count node: the factor of its slope DOF [m]
   std::optional<SymmetricBandMatrix> count_matrix_;
-  std::string uncertainty_;
+  double max_contrast_ = 1.0;  // the largest contrast above kMaxStiffnessContrast met so far
+  double stuck_at_ = 0.0;      // the first speed whose count stayed unreliable [rad/s], or 0
 };
 
 // The critical speeds `request` asks for: a convenience over CriticalSpeedSolver::find.
