@@ -40,6 +40,13 @@ add_dependencies(bad_input_test rotor)
 # Robustness (issue 7): the output folder under kills, result files at a singular point,
 # numerics under stress.
 rotor_add_test(output_folder_test SOURCES output_folder_test.cpp LIBS rotor::io)
+# Records fsync and rename calls of a run (LD_PRELOAD), to test that output reaches the disk before
+# the folder is renamed into place. Built without sanitizers: it only forwards calls.
+add_library(rotor_syscall_recorder SHARED support/syscall_recorder.c)
+target_link_libraries(rotor_syscall_recorder PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(output_folder_test PRIVATE
+  ROTOR_SYSCALL_RECORDER="$<TARGET_FILE:rotor_syscall_recorder>")
+add_dependencies(output_folder_test rotor_syscall_recorder)
 rotor_add_test(result_files_test SOURCES result_files_test.cpp LIBS rotor::io nlohmann_json::nlohmann_json)
 rotor_add_test(stress_test SOURCES stress_test.cpp LIBS rotor::io)
 rotor_add_test(shape_budget_test SOURCES shape_budget_test.cpp LIBS rotor::io)

@@ -392,5 +392,40 @@ TEST_F(OutputFolderTest, AWriteErrorSaysWhy) {
   EXPECT_TRUE(staging().empty());
 }
 
+// Power loss cannot leave a renamed folder with empty files: every file of the new folder, and the
+// staging folder itself, is fsynced before the rename that puts it in place, and --out after it
+// (the calls recorded by a preload library, tests/support/syscall_recorder.c).
+TEST_F(OutputFolderTest, EverythingIsSyncedBeforeTheRename) {
+  const std::string calls = (root_ / "calls.txt").string();
+  ASSERT_TRUE(exited(
+      run("synced", {std::string("LD_PRELOAD=") + ROTOR_SYSCALL_RECORDER,
+                     "ROTOR_TEST_SYSCALL_LOG=" + calls, "ASAN_OPTIONS=verify_asan_link_order=0"}),
+      0))
+      << log();
+  std::vector<std::string> lines;
+  std::istringstream in(read_text(calls));
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::size_t rename = lines.size();
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].rfind("rename ", 0) == 0 && lines[i].find(".k.staging-") != std::string::npos) {
+      rename = i;
+      break;
+    }
+  ASSERT_LT(rename, lines.size()) << "no rename of the staging folder recorded";
+  const std::string staging = lines[rename].substr(7, lines[rename].find(' ', 7) - 7);
+  auto synced_before_rename = [&](const std::string& path) {
+    for (std::size_t i = 0; i < rename; ++i)
+      if (lines[i] == "fsync " + path) return true;
+    return false;
+  };
+  for (const char* name : {"response.csv", "summary.json", ".rotor-output"})
+    EXPECT_TRUE(synced_before_rename(staging + "/" + name)) << name;
+  EXPECT_TRUE(synced_before_rename(staging));
+  bool parent_after = false;
+  for (std::size_t i = rename + 1; i < lines.size(); ++i)
+    parent_after = parent_after || lines[i] == "fsync " + fs::canonical(out_).string();
+  EXPECT_TRUE(parent_after);
+}
+
 }  // namespace
 }  // namespace rotor
