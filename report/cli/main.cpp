@@ -22,7 +22,9 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success, 1 other failure, 2 bad input (case file, report definition or "
       "command line, including an --out that is not a folder and an OUT/<name> that rotor did "
       "not write: only folders holding its .rotor-output marker, or empty ones, are replaced), 3 "
-      "numerical failure (results written, some points singular).",
+      "numerical failure (results written, but some cannot be vouched for: singular points, "
+      "uncertain critical speeds, a Campbell diagram whose modes could not be told apart; "
+      "stderr says which).",
       "rotor"};
   app.set_version_flag("--version", fmt::format("rotor {}", rotor::program_version()));
   app.require_subcommand(1);
