@@ -59,6 +59,7 @@ rotor_add_test(fe_unbalance_response_test SOURCES fe_unbalance_response_test.cpp
 rotor_add_test(eigen_analysis_test SOURCES eigen_analysis_test.cpp LIBS rotor::io)
 rotor_add_test(campbell_test SOURCES campbell_test.cpp LIBS rotor::io)
 rotor_add_test(one_mass_model_test SOURCES one_mass_model_test.cpp LIBS rotor::io)
+rotor_add_test(disk_geometry_test SOURCES disk_geometry_test.cpp LIBS rotor::io)
 
 # Reports (report/figures, report/report) and the commands that write them.
 rotor_add_test(separation_margin_test SOURCES separation_margin_test.cpp LIBS rotor::core)

@@ -113,6 +113,30 @@ std::map<std::string, Material> read_materials(const toml::table& root,
   return materials;
 }
 
+// The material a table names with its `material` key, or the case's only material when the key
+// is absent; an unknown name suggests the closest defined one.
+Material read_material(TableReader& r, const std::map<std::string, Material>& materials) {
+  const auto material = r.optional_string("material");
+  if (material) {
+    const auto found = materials.find(*material);
+    if (found == materials.end()) {
+      std::vector<std::string> material_names;
+      for (const auto& [name, m] : materials) material_names.push_back(name);
+      const std::string suggestion = closest_match(*material, material_names);
+      r.fail("material", suggestion.empty()
+                             ? fmt::format("'{}' is not a defined [[material]]", *material)
+                             : fmt::format("'{}' is not a defined [[material]]; did you mean '{}'?",
+                                           *material, suggestion));
+    }
+    return found->second;
+  }
+  if (materials.size() == 1) return materials.begin()->second;
+  r.fail("material",
+         materials.empty()
+             ? "is required: define a [[material]]"
+             : fmt::format("is required when the case defines {} materials", materials.size()));
+}
+
 std::vector<Section> read_sections(const toml::table& root,
                                    const std::string& file,
                                    const UnitFactors& u,
@@ -122,8 +146,6 @@ std::vector<Section> read_sections(const toml::table& root,
     report_input_error({file, 1, 1},
                        "the case has no [[section]]: a rotor needs at least one shaft section");
   std::vector<Section> sections;
-  std::vector<std::string> material_names;
-  for (const auto& [name, m] : materials) material_names.push_back(name);
   std::size_t total_elements = 0;
   for (std::size_t i = 0; i < tables.size(); ++i) {
     TableReader r(*tables[i], fmt::format("section[{}]", i + 1), file,
@@ -160,26 +182,7 @@ std::vector<Section> read_sections(const toml::table& root,
       // Equivalent solid diameter, for drawing only.
       s.outer_diameter = std::sqrt(4.0 * s.area / kPi);
     }
-    const auto material = r.optional_string("material");
-    if (material) {
-      const auto found = materials.find(*material);
-      if (found == materials.end()) {
-        const std::string suggestion = closest_match(*material, material_names);
-        r.fail("material",
-               suggestion.empty()
-                   ? fmt::format("'{}' is not a defined [[material]]", *material)
-                   : fmt::format("'{}' is not a defined [[material]]; did you mean '{}'?",
-                                 *material, suggestion));
-      }
-      s.material = found->second;
-    } else if (materials.size() == 1) {
-      s.material = materials.begin()->second;
-    } else {
-      r.fail("material",
-             materials.empty()
-                 ? "is required: define a [[material]]"
-                 : fmt::format("is required when the case defines {} materials", materials.size()));
-    }
+    s.material = read_material(r, materials);
     if (const auto elements = r.optional_integer("elements")) {
       if (*elements < 1 || static_cast<std::size_t>(*elements) > kMaxElements)
         r.fail("elements",
@@ -197,14 +200,15 @@ std::vector<Section> read_sections(const toml::table& root,
 std::vector<Disk> read_disks(const toml::table& root,
                              const std::string& file,
                              const UnitFactors& u,
-                             std::size_t node_count) {
+                             std::size_t node_count,
+                             const std::map<std::string, Material>& materials) {
   std::vector<Disk> disks;
   std::map<std::size_t, std::size_t> disk_at_node;
   const auto tables = table_array(root, "disk", file);
   for (std::size_t i = 0; i < tables.size(); ++i) {
     TableReader r(*tables[i], fmt::format("disk[{}]", i + 1), file,
-                  {"node", "name", "mass", "weight", "it", "ip", "diameter", "thickness",
-                   "gyroscopic", "rotary_inertia"});
+                  {"node", "name", "mass", "weight", "it", "ip", "diameter", "thickness", "od",
+                   "id", "width", "material", "gyroscopic", "rotary_inertia"});
     Disk d;
     d.node = read_node(r, node_count);
     if (const auto other = disk_at_node.find(d.node); other != disk_at_node.end())
@@ -214,32 +218,62 @@ std::vector<Disk> read_disks(const toml::table& root,
     r.optional_string("name");
     const auto mass = r.optional_number("mass");
     const auto weight = r.optional_number("weight");
-    if (mass.has_value() == weight.has_value())
-      r.fail_table("give exactly one of 'mass' or 'weight'");
-    if (mass) {
-      r.require_positive("mass", *mass);
-      d.mass = *mass * u.mass;
-    } else {
-      r.require_positive("weight", *weight);
-      d.mass = u.weight_to_mass(*weight);
-    }
     const auto it = r.optional_number("it"), ip = r.optional_number("ip");
     const auto diameter = r.optional_number("diameter"), thickness = r.optional_number("thickness");
-    if ((it || ip) && (diameter || thickness))
-      r.fail_table("give either 'it' and 'ip', or 'diameter' and 'thickness', not both");
-    if (diameter || thickness) {
-      if (!diameter || !thickness) r.fail_table("'diameter' and 'thickness' go together");
-      r.require_positive("diameter", *diameter);
-      r.require_positive("thickness", *thickness);
-      d.diameter = *diameter * u.length;
-      d.thickness = *thickness * u.length;
-      d.transverse_inertia = solid_disk_transverse_inertia(d.mass, d.diameter, d.thickness);
-      d.polar_inertia = solid_disk_polar_inertia(d.mass, d.diameter);
+    const auto od = r.optional_number("od"), bore = r.optional_number("id");
+    const auto width = r.optional_number("width");
+    if (od || bore || width) {
+      // An annular disk of a material: m = rho pi w (D^2 - d^2) / 4, I_P = m (D^2 + d^2) / 8,
+      // I_T = I_P / 2 + m w^2 / 12 (a thick ring about a diameter through its centre; the form
+      // of ROSS's DiskElement.from_geometry).
+      if (mass || weight || it || ip || diameter || thickness)
+        r.fail_table(
+            "a disk from geometry ('od', 'id', 'width', 'material') takes no 'mass', 'weight', "
+            "'it', 'ip', 'diameter' or 'thickness'");
+      if (!od || !width)
+        r.fail_table("a disk from geometry needs 'od' and 'width' ('id' is 0 if not given)");
+      r.require_positive("od", *od);
+      r.require_positive("width", *width);
+      if (bore) {
+        r.require_non_negative("id", *bore);
+        if (!(*bore < *od)) r.fail("id", "must be less than 'od'");
+      }
+      const Material material = read_material(r, materials);
+      const double outer = *od * u.length, inner = bore.value_or(0.0) * u.length;
+      const double w = *width * u.length;
+      d.mass = material.density * kPi * w * (outer * outer - inner * inner) / 4.0;
+      d.polar_inertia = d.mass * (outer * outer + inner * inner) / 8.0;
+      d.transverse_inertia = d.polar_inertia / 2.0 + d.mass * w * w / 12.0;
+      d.diameter = outer;
+      d.thickness = w;
     } else {
-      if (it) r.require_non_negative("it", *it);
-      if (ip) r.require_non_negative("ip", *ip);
-      d.transverse_inertia = it.value_or(0.0) * u.inertia();
-      d.polar_inertia = ip.value_or(0.0) * u.inertia();
+      if (mass.has_value() == weight.has_value())
+        r.fail_table("give exactly one of 'mass' or 'weight' (or 'od', 'width' and a material)");
+      if (r.optional_string("material"))
+        r.fail("material", "goes with a disk from geometry ('od', 'width')");
+      if (mass) {
+        r.require_positive("mass", *mass);
+        d.mass = *mass * u.mass;
+      } else {
+        r.require_positive("weight", *weight);
+        d.mass = u.weight_to_mass(*weight);
+      }
+      if ((it || ip) && (diameter || thickness))
+        r.fail_table("give either 'it' and 'ip', or 'diameter' and 'thickness', not both");
+      if (diameter || thickness) {
+        if (!diameter || !thickness) r.fail_table("'diameter' and 'thickness' go together");
+        r.require_positive("diameter", *diameter);
+        r.require_positive("thickness", *thickness);
+        d.diameter = *diameter * u.length;
+        d.thickness = *thickness * u.length;
+        d.transverse_inertia = solid_disk_transverse_inertia(d.mass, d.diameter, d.thickness);
+        d.polar_inertia = solid_disk_polar_inertia(d.mass, d.diameter);
+      } else {
+        if (it) r.require_non_negative("it", *it);
+        if (ip) r.require_non_negative("ip", *ip);
+        d.transverse_inertia = it.value_or(0.0) * u.inertia();
+        d.polar_inertia = ip.value_or(0.0) * u.inertia();
+      }
     }
     d.gyroscopic = r.optional_bool("gyroscopic").value_or(true);
     d.rotary_inertia = r.optional_bool("rotary_inertia").value_or(true);
@@ -560,7 +594,7 @@ Case parse_case(const std::string& text, const std::string& path) {
   const auto materials = read_materials(root, path, c.units);
   c.rotor.sections = read_sections(root, path, c.units, materials);
   const std::size_t nodes = c.rotor.node_count();
-  c.rotor.disks = read_disks(root, path, c.units, nodes);
+  c.rotor.disks = read_disks(root, path, c.units, nodes, materials);
   c.rotor.bearings = read_bearings(root, path, c.units, nodes);
   c.rotor.unbalances = read_unbalances(root, path, c.units, nodes);
   read_sweep(root, path, c);
