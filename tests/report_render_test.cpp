@@ -206,5 +206,26 @@ TEST(RenderDocument, MarkdownProseHasNoRawHtmlOrScriptLinks) {
   EXPECT_TRUE(contains(body, "<p><a href=\"\">x</a></p>"));
 }
 
+// A Campbell diagram whose modes could not be told apart (CampbellDiagram::warning) says so in
+// the design report, above the figure.
+TEST(DesignReport, AnAmbiguousCampbellDiagramSaysSo) {
+  const Case c = parse_case(
+      "[case]\nname = \"c\"\nunits = \"SI\"\n\n[[material]]\nname = \"steel\"\nE = 2.1e11\n"
+      "density = 7850\n\n[[section]]\nlength = 0.6\nod = 0.05\n\n[[section]]\nlength = 0.6\n"
+      "od = 0.05\n\n[[bearing]]\nnode = 1\nk = 1e7\nc = 1e3\n\n[[bearing]]\nnode = 3\nk = 1e7\n"
+      "c = 1e3\n\n[[unbalance]]\nnode = 2\namount = 1e-4\n\n[sweep]\nfrom = 100\nto = 8000\n"
+      "points = 30\n\n[campbell]\nspeeds = { from = 500, to = 8000, points = 3 }\nmodes = 2\n",
+      "c.toml");
+  CaseResults results = run_case(c);
+  ASSERT_FALSE(results.campbell.points.empty());
+  results.campbell.warning = "modes could not be told apart";
+  const std::string md =
+      render_markdown(build_design_report(c, results, "0123456789abcdef").document);
+  EXPECT_TRUE(contains(md,
+                       "**The mode numbers, crossings and onsets of this diagram are not "
+                       "vouched for:** modes could not be told apart."))
+      << md;
+}
+
 }  // namespace
 }  // namespace rotor::report

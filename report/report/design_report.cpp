@@ -280,9 +280,17 @@ BuiltReport build_design_report(const Case& c,
       doc.sections.push_back({"orbits", "Orbits at the peaks", std::move(orbits)});
   }
   std::vector<Block> campbell = blocks_of(figures::StandardFigure::Kind::kCampbell);
-  if (!campbell.empty())
+  if (!campbell.empty()) {
+    // A diagram whose modes could not be told apart everywhere says so above the figure.
+    if (!results.campbell.warning.empty()) {
+      data w;
+      w.set("warning", results.campbell.warning);
+      campbell.insert(campbell.begin(),
+                      prose_block(render_prose("prose/design_campbell_warning.md", w)));
+    }
     // "campbell" is the figure's id (its file stem); ids are unique in the document.
     doc.sections.push_back({"campbell-diagram", "Campbell diagram", std::move(campbell)});
+  }
 
   append_reference_sections(doc, {{file, case_file_hash}});
   for (figures::StandardFigure& f : standard) out.figures.push_back(std::move(f.file));
