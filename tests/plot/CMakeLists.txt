@@ -41,5 +41,6 @@ rotor_add_bounded_test(rotor_plot_unresolvable_range_command_test
   TIMEOUT 60)
 target_compile_definitions(rotor_plot_unresolvable_range_command_test PRIVATE
   ROTOR_EXECUTABLE="$<TARGET_FILE:rotor>"
-  ROTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  ROTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  $<$<BOOL:${ROTOR_SANITIZE}>:ROTOR_SANITIZED=1>)
 add_dependencies(rotor_plot_unresolvable_range_command_test rotor)

@@ -18,9 +18,17 @@ namespace fs = std::filesystem;
 
 const fs::path kOut = fs::path(ROTOR_TEST_OUTPUT_DIR) / "unresolvable_range_command_test";
 
+// The address-space limit of the run: none under AddressSanitizer, which reserves terabytes of
+// shadow memory up front and cannot start below them (the time limit still bounds the run).
+#ifdef ROTOR_SANITIZED
+constexpr const char* kMemoryLimit = "";
+#else
+constexpr const char* kMemoryLimit = "ulimit -v 4000000; ";
+#endif
+
 // The exit code of `rotor arguments`, or 137 when it had to be killed after 50 s.
 int run(const std::string& arguments) {
-  const std::string command = "ulimit -v 4000000; timeout -s KILL 50 " +
+  const std::string command = std::string(kMemoryLimit) + "timeout -s KILL 50 " +
                               std::string(ROTOR_EXECUTABLE) + " " + arguments + " >/dev/null 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
