@@ -124,8 +124,8 @@ bool sample_deflected_shape(const Mesh& mesh,
       } else {
         const Eigen::Vector4cd w = element.weights(t).cast<std::complex<double>>();
         out.z.push_back(e.z_left + t * e.length);
-        out.x.push_back(w.transpose() * qx);
-        out.y.push_back(w.transpose() * qy);
+        out.x.push_back((w.transpose() * qx).value());
+        out.y.push_back((w.transpose() * qy).value());
       }
     };
     if (!per_element.empty()) {
