@@ -1,10 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# rotor_add_test(NAME SOURCES... LIBS...): one GoogleTest executable registered with ctest.
+# rotor_add_test(NAME SOURCES... LIBS... [LABELS...] [TIMEOUT seconds]): one GoogleTest executable
+# registered with ctest. TIMEOUT is for tests whose failure is a hang (a loop that never ends):
+# ctest then stops each of its tests after that long, so a regression fails instead of stalling.
 # ROTOR_TEST_DATA_DIR points at tests/ and ROTOR_CASES_DIR at cases/ (Ceres' TestFileAbsolutePath).
 function(rotor_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main rotor_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -13,7 +15,12 @@ function(rotor_add_test name)
     ROTOR_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests"
     ROTOR_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
     ROTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  if(ARG_TIMEOUT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
 endfunction()
 
 add_subdirectory(plot)

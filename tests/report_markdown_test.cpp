@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "report/markdown.hpp"
+#include "support/control_characters.hpp"
 
 namespace rotor::report {
 namespace {
@@ -112,29 +113,9 @@ TEST(MarkdownCodeSpan, ABlankLineCannotEndTheParagraph) {
   EXPECT_EQ(markdown_inline_html(span), "<code>a  &lt;script&gt;alert(1)&lt;/script&gt;</code>");
 }
 
-// Control characters (F19): NUL, SOH, ESC, DEL, and C1 U+0085 and U+009B (CSI).
-const std::string kControls =
-    std::string("a") + '\0' + "b\x01" + "c\x1b" + "d\x7f" + "e\xC2\x85" + "f\xC2\x9B" + "g";
-const std::string kReplaced =
-    "a\xEF\xBF\xBD"
-    "b\xEF\xBF\xBD"
-    "c\xEF\xBF\xBD"
-    "d\xEF\xBF\xBD"
-    "e\xEF\xBF\xBD"
-    "f\xEF\xBF\xBD"
-    "g";
-
-// Any control character but the tab and line breaks that are whitespace in both formats.
-bool has_control_character(const std::string& s) {
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7f) return true;
-    if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
-        static_cast<unsigned char>(s[i + 1]) <= 0x9F)
-      return true;
-  }
-  return false;
-}
+using rotor::testing::has_control_character;
+const std::string& kControls = rotor::testing::kControlCharacters;
+const std::string& kReplaced = rotor::testing::kControlCharactersReplaced;
 
 TEST(EscapeMarkdown, ControlCharactersBecomeReplacementCharacters) {
   EXPECT_EQ(escape_markdown(kControls), kReplaced);

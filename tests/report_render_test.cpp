@@ -11,6 +11,7 @@
 #include "report/render.hpp"
 #include "rotor/case_results.hpp"
 #include "rotor/io/case_file.hpp"
+#include "support/control_characters.hpp"
 
 namespace rotor::report {
 namespace {
@@ -127,29 +128,9 @@ TEST(EscapeHtml, EscapesAsMustacheDoes) {
   EXPECT_EQ(escape_html("Rotor — 25 in\tline\nnext"), "Rotor — 25 in\tline\nnext");
 }
 
-// Control characters (reliability review F19): \u0000 \u0001 \u001b \u007f and C1 U+0085,
-// U+009B from a case or definition string. A NUL is a parse error in HTML.
-const std::string kControls =
-    std::string("t") + '\0' + "i\x01" + "t\x1b" + "l\x7f" + "e\xC2\x85" + "!\xC2\x9B";
-const std::string kReplaced =
-    "t\xEF\xBF\xBD"
-    "i\xEF\xBF\xBD"
-    "t\xEF\xBF\xBD"
-    "l\xEF\xBF\xBD"
-    "e\xEF\xBF\xBD"
-    "!\xEF\xBF\xBD";
-
-// Any control character but the tab and line breaks that are whitespace in HTML and Markdown.
-bool has_control_character(const std::string& s) {
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7f) return true;
-    if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
-        static_cast<unsigned char>(s[i + 1]) <= 0x9F)
-      return true;
-  }
-  return false;
-}
+using rotor::testing::has_control_character;
+const std::string& kControls = rotor::testing::kControlCharacters;
+const std::string& kReplaced = rotor::testing::kControlCharactersReplaced;
 
 TEST(EscapeHtml, ControlCharactersBecomeReplacementCharacters) {
   EXPECT_EQ(escape_html(kControls), kReplaced);

@@ -1,23 +1,6 @@
-# rotor_add_bounded_test(NAME TIMEOUT seconds SOURCES... LIBS... [LABELS...]): rotor_add_test for
-# tests whose failure is a hang (a loop that never ends): ctest stops every test of the
-# executable after TIMEOUT seconds, so a regression fails instead of stalling the suite.
-function(rotor_add_bounded_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main rotor_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_features(${name} PRIVATE cxx_std_20)
-  target_compile_definitions(${name} PRIVATE
-    ROTOR_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests"
-    ROTOR_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
-    ROTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
-endfunction()
-
 # The tick locator's tests include ranges below double resolution, on which it once looped
 # forever.
-rotor_add_bounded_test(rotor_plot_scale_test
+rotor_add_test(rotor_plot_scale_test
   SOURCES scale_test.cpp ticks_test.cpp markup_test.cpp
   LIBS rotor::plot
   LABELS plot
@@ -35,7 +18,7 @@ target_compile_definitions(rotor_plot_gallery_test PRIVATE
   ROTOR_PLOT_GALLERY_DIR="${CMAKE_CURRENT_BINARY_DIR}/gallery")
 
 # `rotor plot` and `rotor report` end to end on ranges below double resolution (they hung).
-rotor_add_bounded_test(rotor_plot_unresolvable_range_command_test
+rotor_add_test(rotor_plot_unresolvable_range_command_test
   SOURCES unresolvable_range_command_test.cpp
   LABELS plot
   TIMEOUT 60)
