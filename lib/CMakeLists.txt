@@ -22,6 +22,7 @@ add_library(rotor_core STATIC
   src/numerics/timoshenko_element.cpp
   src/numerics/fe_band_system.cpp
   src/analysis/orbit.cpp
+  src/analysis/whirl.cpp
   src/analysis/probe.cpp
   src/analysis/api_unbalance.cpp
   src/analysis/vibration_checks.cpp
@@ -88,9 +89,15 @@ add_library(rotor_io STATIC
 add_library(rotor::io ALIAS rotor_io)
 target_include_directories(rotor_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(rotor_io PUBLIC cxx_std_20)
+# The TOML table readers (lib/internal/rotor/io/) are private to io/: no public header includes
+# toml++. In-tree programs that read TOML files of their own (report definitions, tests of the
+# readers) link rotor_io_internal, which is never installed.
+add_library(rotor_io_internal INTERFACE)
+target_include_directories(rotor_io_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(rotor_io_internal INTERFACE tomlplusplus::tomlplusplus)
 target_link_libraries(rotor_io
-  PUBLIC rotor_core tomlplusplus::tomlplusplus
-  PRIVATE nlohmann_json::nlohmann_json rotor_warnings)
+  PUBLIC rotor_core
+  PRIVATE rotor_io_internal nlohmann_json::nlohmann_json rotor_warnings)
 
 # The program version, from git describe when there is a checkout (no timestamps: reports are
 # reproducible), refreshed at every build (cmake/write_version.cmake).

@@ -38,7 +38,7 @@ add_library(rotor::report ALIAS rotor_report)
 target_include_directories(rotor_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(rotor_report PUBLIC cxx_std_20)
 target_link_libraries(rotor_report PUBLIC rotor::io rotor::plot fmt::fmt
-                      PRIVATE ${CMARK_GFM_LIBRARY} rotor_warnings)
+                      PRIVATE rotor_io_internal ${CMARK_GFM_LIBRARY} rotor_warnings)
 target_include_directories(rotor_report PRIVATE ${CMARK_GFM_INCLUDE_DIR})
 
 add_executable(rotor
@@ -49,5 +49,6 @@ add_executable(rotor
   cli/report_command.cpp
   cli/result_warnings.cpp
 )
-target_link_libraries(rotor PRIVATE rotor::io rotor::report CLI11::CLI11 fmt::fmt rotor_warnings)
+target_link_libraries(rotor PRIVATE rotor::io rotor_io_internal rotor::report CLI11::CLI11 fmt::fmt
+                      rotor_warnings)
 target_compile_features(rotor PRIVATE cxx_std_20)

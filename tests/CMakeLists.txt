@@ -25,6 +25,7 @@ endfunction()
 
 add_subdirectory(plot)
 
+rotor_add_test(units_test SOURCES units_test.cpp LIBS rotor::core)
 rotor_add_test(element_stiffness_test SOURCES element_stiffness_test.cpp LIBS rotor::core)
 rotor_add_test(timoshenko_element_test SOURCES timoshenko_element_test.cpp LIBS rotor::core)
 rotor_add_test(exact_timoshenko_response_test SOURCES exact_timoshenko_response_test.cpp LIBS rotor::core)
@@ -49,7 +50,8 @@ rotor_add_test(mode_label_test SOURCES mode_label_test.cpp LIBS rotor::io)
 rotor_add_test(critical_speed_map_test SOURCES critical_speed_map_test.cpp LIBS rotor::io)
 rotor_add_test(seal_test SOURCES seal_test.cpp LIBS rotor::io)
 rotor_add_test(static_solution_test SOURCES static_solution_test.cpp LIBS rotor::io)
-rotor_add_test(critical_speed_tables_test SOURCES critical_speed_tables_test.cpp LIBS rotor::io nlohmann_json::nlohmann_json)
+rotor_add_test(critical_speed_tables_test SOURCES critical_speed_tables_test.cpp LIBS rotor::io rotor_io_internal
+               nlohmann_json::nlohmann_json)
 rotor_add_test(bad_input_test SOURCES bad_input_test.cpp)
 target_compile_definitions(bad_input_test PRIVATE ROTOR_EXECUTABLE="$<TARGET_FILE:rotor>")
 add_dependencies(bad_input_test rotor)
@@ -108,6 +110,7 @@ foreach(test report_command_test report_browser_test golden_report_test result_c
   add_dependencies(${test} rotor)
 endforeach()
 rotor_add_test(critical_speeds_anisotropic_test SOURCES critical_speeds_anisotropic_test.cpp LIBS rotor::io)
-rotor_add_test(api_study_test SOURCES api_study_test.cpp LIBS rotor::io nlohmann_json::nlohmann_json)
+rotor_add_test(api_study_test SOURCES api_study_test.cpp LIBS rotor::io rotor_io_internal
+               nlohmann_json::nlohmann_json)
 rotor_add_test(stability_test SOURCES stability_test.cpp LIBS rotor::io)
 rotor_add_test(bearing_set_test SOURCES bearing_set_test.cpp LIBS rotor::io nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@
 #include "rotor/case_results.hpp"
 #include "rotor/conventions.hpp"
 #include "rotor/io/campbell_file.hpp"
+#include "rotor/io/case_file.hpp"
 #include "rotor/io/result_files.hpp"
 #include "support/test_rotors.hpp"
 #include "support/test_support.hpp"
@@ -76,7 +77,7 @@ TEST(Campbell, CrossCoupledJeffcottGoesUnstableAtTheAnalyticThreshold) {
   EXPECT_TRUE(onset.refined);
   EXPECT_TRUE(relatively_near(onset.spin_speed, threshold, 0.01));
   EXPECT_TRUE(relatively_near(onset.spin_speed, threshold, 1e-4)) << "tighter than required";
-  EXPECT_EQ(onset.whirl, 1);
+  EXPECT_EQ(onset.whirl, Whirl::kForward);
   EXPECT_TRUE(relatively_near(onset.whirl_frequency, wn, 1e-4));
   // Below the threshold every mode is stable; above it one is not.
   EXPECT_FALSE(d.points.front().modes[0].unstable() || d.points.front().modes[1].unstable());
@@ -111,7 +112,7 @@ TEST(Campbell, ThesisCase2LosesStabilityOnceOnAnyMesh) {
     const CampbellDiagram d =
         campbell_diagram(c.rotor, {per_section, BeamTheory::kEulerBernoulli}, speeds, 6);
     ASSERT_EQ(d.instabilities.size(), 1u) << per_section << " elements per section";
-    EXPECT_EQ(d.instabilities[0].whirl, 1);
+    EXPECT_EQ(d.instabilities[0].whirl, Whirl::kForward);
     EXPECT_TRUE(d.instabilities[0].refined);
     onsets.push_back(d.instabilities[0].spin_speed);
     for (const DampedModes& p : d.points)
@@ -171,7 +172,7 @@ TEST(Campbell, ModesAreFollowedThroughFrequencyCrossings) {
     EXPECT_GT(d.points[k].modes[rising].whirl_frequency,
               d.points[k - 1].modes[rising].whirl_frequency)
         << k;
-    EXPECT_EQ(d.points[k].modes[rising].whirl, 1) << k;
+    EXPECT_EQ(d.points[k].modes[rising].whirl, Whirl::kForward) << k;
   }
 }
 
@@ -241,7 +242,8 @@ void expect_grid_independent_crossings(const Rotor& rotor, const double (&expect
   const FeOptions fe{4, BeamTheory::kEulerBernoulli};
   const CampbellDiagram reference = campbell_diagram(rotor, fe, fine, 4);
   const CampbellDiagram coarse = campbell_diagram(rotor, fe, {0.0, top}, 4);
-  const int expected_whirl[4] = {-1, +1, -1, +1};
+  const Whirl expected_whirl[4] = {Whirl::kBackward, Whirl::kForward, Whirl::kBackward,
+                                   Whirl::kForward};
   for (const CampbellDiagram* d : {&reference, &coarse}) {
     EXPECT_TRUE(d->warning.empty()) << d->warning;
     ASSERT_EQ(d->crossings.size(), 4u);

@@ -11,6 +11,7 @@
 
 #include "rotor/case_results.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_file.hpp"
 #include "rotor/io/critical_speed_files.hpp"
 #include "rotor/io/input_error.hpp"
 #include "rotor/io/result_files.hpp"

@@ -84,7 +84,7 @@ std::vector<double> planar_speeds(const Rotor& rotor,
 std::vector<double> fe_speeds(const Rotor& rotor,
                               int per_section,
                               double max_spin_speed,
-                              std::vector<int>* whirls = nullptr) {
+                              std::vector<Whirl>* whirls = nullptr) {
   const FeAssembler assembler(rotor, FeOptions{per_section, BeamTheory::kEulerBernoulli});
   const FeCriticalSpeeds fe = fe_critical_speeds(assembler, 100);
   EXPECT_EQ(fe.status, EigenStatus::kOk);
@@ -177,8 +177,7 @@ TEST(AnisotropicCriticalSpeeds, IsotropicLimitIsForwardPlusBackward) {
         return std::abs(f - coupled[k]) <= 5e-12 * f;
       });
       const CriticalWhirl whirl = critical_whirl(shapes[k]);
-      EXPECT_EQ(whirl.direction, is_forward ? WhirlDirection::kForward : WhirlDirection::kBackward)
-          << k;
+      EXPECT_EQ(whirl.direction, is_forward ? Whirl::kForward : Whirl::kBackward) << k;
       EXPECT_NEAR(std::abs(whirl.ratio), 1.0, 1e-6) << k;  // circular to the null vector's 1e-8
     }
   }
@@ -210,9 +209,9 @@ TEST(AnisotropicCriticalSpeeds, JeffcottRotorMatchesTheClosedForm) {
   const std::vector<DeflectedShape> shapes =
       critical_speed_shapes(rotor, cs.spin_speeds, choice(BearingStiffnessChoice::kAnisotropic));
   const CriticalWhirl first = critical_whirl(shapes[0]), second = critical_whirl(shapes[1]);
-  EXPECT_EQ(first.direction, WhirlDirection::kLinear);
+  EXPECT_EQ(first.direction, Whirl::kPlanar);
   EXPECT_EQ(first.plane, WhirlPlane::kX);
-  EXPECT_EQ(second.direction, WhirlDirection::kLinear);
+  EXPECT_EQ(second.direction, Whirl::kPlanar);
   EXPECT_EQ(second.plane, WhirlPlane::kY);
   EXPECT_NEAR(first.z, length / 2, 1e-12);
 }
@@ -225,14 +224,13 @@ TEST(AnisotropicCriticalSpeeds, JeffcottRotorMatchesTheClosedForm) {
 TEST(AnisotropicCriticalSpeeds, FriswellExample592MatchesFineFiniteElements) {
   const Rotor rotor = friswell_5_9_2();
   const double top = rpm_to_rad_per_s(3000.0);
-  std::vector<int> fe_whirl;
+  std::vector<Whirl> fe_whirl;
   const std::vector<double> fe = fe_speeds(rotor, 32, top, &fe_whirl);
   const std::vector<double> exact = coupled_speeds(rotor, top);
   ASSERT_EQ(fe.size(), 4u);
   ASSERT_EQ(exact.size(), 4u);
   const double damped_rpm[4] = {789.6, 828.2, 2370.3, 2693.8};
-  const WhirlDirection expected[4] = {WhirlDirection::kBackward, WhirlDirection::kForward,
-                                      WhirlDirection::kBackward, WhirlDirection::kForward};
+  const Whirl expected[4] = {Whirl::kBackward, Whirl::kForward, Whirl::kBackward, Whirl::kForward};
   const std::vector<DeflectedShape> shapes =
       critical_speed_shapes(rotor, exact, choice(BearingStiffnessChoice::kAnisotropic));
   for (std::size_t k = 0; k < 4; ++k) {
@@ -240,7 +238,7 @@ TEST(AnisotropicCriticalSpeeds, FriswellExample592MatchesFineFiniteElements) {
     EXPECT_TRUE(relatively_near(rad_per_s_to_rpm(exact[k]), damped_rpm[k], 1e-3)) << k;
     const CriticalWhirl whirl = critical_whirl(shapes[k]);
     EXPECT_EQ(whirl.direction, expected[k]) << k;
-    EXPECT_EQ(fe_whirl[k], expected[k] == WhirlDirection::kForward ? 1 : -1) << k;
+    EXPECT_EQ(fe_whirl[k], expected[k]) << k;
     EXPECT_GT(std::abs(whirl.ratio), 0.0) << k;
     EXPECT_LT(std::abs(whirl.ratio), 1.0) << k;  // elliptical
   }

@@ -61,11 +61,11 @@ TEST(DampedModeShape, IsotropicRotorModesArePurelyForwardOrBackward) {
   for (const DampedMode& mode : modes.modes) {
     const DampedModeShape s = damped_mode_shape(fe.mesh(), mode);
     ASSERT_EQ(s.z.size(), fe.mesh().mesh_node_count());
-    if (mode.whirl > 0) {
+    if (mode.whirl == Whirl::kForward) {
       EXPECT_NEAR(s.forward_content, 1.0, 1e-9);
       ++forward;
     } else {
-      EXPECT_EQ(mode.whirl, -1);
+      EXPECT_EQ(mode.whirl, Whirl::kBackward);
       EXPECT_NEAR(s.forward_content, 0.0, 1e-9);
       ++backward;
     }

@@ -13,6 +13,7 @@
 
 #include "rotor/case_results.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_file.hpp"
 #include "rotor/io/result_files.hpp"
 #include "support/test_support.hpp"
 
@@ -108,7 +109,7 @@ TEST_P(BothFormulations, IsotropicBearingsGiveForwardCircles) {
     for (std::size_t node = 0; node < 3; ++node) {
       const Orbit o = r.orbit(k, node);
       EXPECT_NEAR(o.minor, o.major, 1e-9 * o.major);
-      EXPECT_EQ(o.whirl, 1);
+      EXPECT_EQ(o.whirl, Whirl::kForward);
     }
 }
 

@@ -73,7 +73,7 @@ TEST(OneMassModel, EqualsTheExactMethodOnAMasslessShaft) {
     EXPECT_LT(std::abs(r.y_at(k, kOneMassNode) - y), 1e-9 * std::abs(y));
     exact.node_displacement(r.spin_speeds[k], 0, &x, &y);
     EXPECT_LT(std::abs(r.x_at(k, kOneMassBearingNode) - x), 1e-9 * std::abs(x));
-    EXPECT_EQ(r.orbit(k, kOneMassNode).whirl, 1);
+    EXPECT_EQ(r.orbit(k, kOneMassNode).whirl, Whirl::kForward);
   }
 }
 

@@ -19,13 +19,13 @@ TEST(Orbit, ForwardCircle) {
   const Orbit o = whirl_orbit(2.0, -2.0 * kI);
   EXPECT_NEAR(o.major, 2.0, 1e-15);
   EXPECT_NEAR(o.minor, 2.0, 1e-15);
-  EXPECT_EQ(o.whirl, 1);
+  EXPECT_EQ(o.whirl, Whirl::kForward);
 }
 
 TEST(Orbit, BackwardCircle) {
   const Orbit o = whirl_orbit(1.0, kI);  // x = cos, y = -sin
   EXPECT_NEAR(o.major, 1.0, 1e-15);
-  EXPECT_EQ(o.whirl, -1);
+  EXPECT_EQ(o.whirl, Whirl::kBackward);
 }
 
 TEST(Orbit, StraightLineAt45Degrees) {
@@ -33,7 +33,7 @@ TEST(Orbit, StraightLineAt45Degrees) {
   EXPECT_NEAR(o.major, 3.0 * std::sqrt(2.0), 1e-14);
   EXPECT_NEAR(o.minor, 0.0, 1e-14);
   EXPECT_NEAR(o.angle, kPi / 4, 1e-14);
-  EXPECT_EQ(o.whirl, 0);
+  EXPECT_EQ(o.whirl, Whirl::kPlanar);
 }
 
 TEST(Orbit, TiltedForwardEllipse) {
@@ -47,7 +47,7 @@ TEST(Orbit, TiltedForwardEllipse) {
   EXPECT_NEAR(o.major, a, 1e-14);
   EXPECT_NEAR(o.minor, b, 1e-14);
   EXPECT_NEAR(o.angle, phi, 1e-14);
-  EXPECT_EQ(o.whirl, 1);
+  EXPECT_EQ(o.whirl, Whirl::kForward);
 }
 
 TEST(Orbit, MajorAxisAngleIsInZeroToPi) {

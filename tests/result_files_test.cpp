@@ -18,6 +18,7 @@
 
 #include "rotor/case_results.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_file.hpp"
 #include "rotor/model/section.hpp"
 #include "support/subprocess.hpp"
 

@@ -95,7 +95,7 @@ double expect_same_modes(const FeAssembler& assembler,
     if (shared || cluster) continue;
     EXPECT_GT(mac(a.shape, b.shape), 1.0 - 1e-6) << what << " mode " << k;
     // A planar orbit (whirl 0 in either) is told forward or backward by rounding.
-    if (a.whirl != 0 && b.whirl != 0) {
+    if (a.whirl != Whirl::kPlanar && b.whirl != Whirl::kPlanar) {
       EXPECT_EQ(a.whirl, b.whirl) << what << " mode " << k;
     }
     EXPECT_GT(mac(a.shape, b.shape), 1.0 - 1e-6) << what << " mode " << k;

@@ -142,7 +142,7 @@ TEST(AppliedCrossCoupling, SplitsTheJeffcottModesAsTheComplexCubicSays) {
   for (const std::complex<double>& r : j.roots(q))
     if (r.imag() < 0.0 && (backward == 0.0 || std::abs(r) < std::abs(backward))) backward = r;
   for (const DampedMode& m : modes.modes) {
-    const std::complex<double> s = m.whirl > 0 ? forward : std::conj(backward);
+    const std::complex<double> s = m.whirl == Whirl::kForward ? forward : std::conj(backward);
     EXPECT_TRUE(relatively_near(m.whirl_frequency, s.imag(), 1e-5)) << m.whirl;
     EXPECT_TRUE(relatively_near(m.log_decrement, -2.0 * kPi * s.real() / s.imag(), 1e-5))
         << m.whirl;
@@ -205,7 +205,7 @@ TEST(Level1Stability, ThresholdMatchesTheJeffcottClosedForm) {
     const Level1Point p = level1_point(j.rotor, {}, r.placement, r.spin_speed, *r.threshold);
     ASSERT_TRUE(p.found);
     EXPECT_LE(std::abs(p.mode.log_decrement), 1e-8);
-    EXPECT_EQ(p.mode.whirl, +1);
+    EXPECT_EQ(p.mode.whirl, Whirl::kForward);
     EXPECT_EQ(r.verdict, Level1Verdict::kRegionCheckRequired) << r.reason;
   }
 }

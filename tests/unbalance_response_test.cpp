@@ -95,7 +95,7 @@ TEST(UnbalanceResponse, IsotropicRotorWhirlsInForwardCircles) {
     const std::size_t m = solver.assembler().mesh().mesh_node_of_user[node];
     const Orbit o = whirl_orbit(p.dofs[dof_index(m, Dof::kU)], p.dofs[dof_index(m, Dof::kV)]);
     EXPECT_TRUE(relatively_near(o.minor, o.major, 1e-12));
-    EXPECT_EQ(o.whirl, 1);
+    EXPECT_EQ(o.whirl, Whirl::kForward);
   }
 }
 

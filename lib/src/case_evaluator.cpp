@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_file.hpp"
 #include "rotor/io/content_hash.hpp"
 #include "rotor/io/toml_reader.hpp"
 

@@ -54,10 +54,7 @@ int warn_about_results(const Case& c, const CaseResults& results) {
     fmt::print(stderr,
                "rotor: warning: mode {} is unstable (negative log decrement) from {:.1f} rpm, "
                "whirling {} at {:.1f} rpm; see campbell.csv and summary.json\n",
-               u.mode + 1, rad_per_s_to_rpm(u.spin_speed),
-               u.whirl > 0   ? "forward"
-               : u.whirl < 0 ? "backward"
-                             : "planar",
+               u.mode + 1, rad_per_s_to_rpm(u.spin_speed), to_string(u.whirl),
                rad_per_s_to_rpm(u.whirl_frequency));
   if (!results.campbell.warning.empty()) {
     fmt::print(stderr, "rotor: warning: Campbell diagram: {}\n", results.campbell.warning);

@@ -1,6 +1,6 @@
 #pragma once
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 
 namespace rotor::cli {
 

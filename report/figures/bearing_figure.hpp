@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "rotor/io/case_file.hpp"
+#include "rotor/case.hpp"
 #include "rotor/plot/xy_chart.hpp"
 
 namespace rotor::figures {

@@ -28,13 +28,13 @@ std::string number_text(double value, int significant) {
 }
 
 std::string_view unbalance_unit(const UnitFactors& units) {
-  return units.system == UnitSystem::kUS ? "oz·in" : "kg·m";
+  return unit_name(Quantity::kUnbalance, units.system, UnitSpelling::kDisplay);
 }
 std::string_view stiffness_unit(const UnitFactors& units) {
-  return units.system == UnitSystem::kUS ? "lbf/in" : "N/m";
+  return unit_name(Quantity::kStiffness, units.system, UnitSpelling::kDisplay);
 }
 std::string_view damping_unit(const UnitFactors& units) {
-  return units.system == UnitSystem::kUS ? "lbf·s/in" : "N·s/m";
+  return unit_name(Quantity::kDamping, units.system, UnitSpelling::kDisplay);
 }
 
 }  // namespace rotor::figures

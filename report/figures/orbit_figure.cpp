@@ -18,7 +18,7 @@ plot::OrbitGrid orbit_grid(const Case& c,
     const std::complex<double> x = displacements.x[node] * to_case;
     const std::complex<double> y = displacements.y[node] * to_case;
     const Orbit orbit = whirl_orbit(x, y);
-    const char* whirl = orbit.whirl > 0 ? "forward" : orbit.whirl < 0 ? "backward" : "straight";
+    const std::string_view whirl = to_string(orbit.whirl);
     grid.panels.push_back({fmt::format("node {} — {}", node + 1, whirl), x, y});
   }
   return grid;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rotor/analysis/response_model.hpp"
-#include "rotor/io/case_file.hpp"
+#include "rotor/case.hpp"
 #include "rotor/plot/orbit_grid.hpp"
 
 namespace rotor::figures {

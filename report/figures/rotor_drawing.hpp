@@ -3,7 +3,7 @@
 // 23, 27, 28), in the case's length unit.
 #include <string>
 
-#include "rotor/io/case_file.hpp"
+#include "rotor/case.hpp"
 #include "rotor/plot/rotor_outline.hpp"
 #include "rotor/plot/rotor_schematic.hpp"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "rotor/analysis/deflected_shape.hpp"
-#include "rotor/io/case_file.hpp"
+#include "rotor/case.hpp"
 #include "rotor/plot/shape_panels.hpp"
 
 namespace rotor::figures {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "figures/figure_file.hpp"
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 
 namespace rotor::figures {
 

@@ -3,8 +3,8 @@
 // unbalance response at every station, orbits at the peaks, and the peaks' amplification factors
 // and separation margins checked against API 684.
 #include "report/definition_report.hpp"
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 
 namespace rotor::report {
 

@@ -20,8 +20,8 @@
 #include "rotor/analysis/formulation.hpp"
 #include "rotor/analysis/mode_label.hpp"
 #include "rotor/analysis/response_model.hpp"
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 #include "rotor/io/input_error.hpp"
 
 namespace rotor {

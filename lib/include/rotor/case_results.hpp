@@ -17,7 +17,7 @@
 #include "rotor/analysis/static_solution.hpp"
 #include "rotor/analysis/unbalance_response.hpp"
 #include "rotor/analysis/vibration_checks.hpp"
-#include "rotor/io/case_file.hpp"
+#include "rotor/case.hpp"
 
 namespace rotor {
 

@@ -14,18 +14,6 @@ constexpr double kEqualPlanes = 1e-6;
 
 }  // namespace
 
-std::string_view to_string(WhirlDirection direction) {
-  switch (direction) {
-    case WhirlDirection::kForward:
-      return "forward";
-    case WhirlDirection::kBackward:
-      return "backward";
-    case WhirlDirection::kLinear:
-      return "linear";
-  }
-  return "unknown";
-}
-
 std::string_view to_string(WhirlPlane plane) {
   switch (plane) {
     case WhirlPlane::kX:
@@ -48,10 +36,8 @@ CriticalWhirl critical_whirl(const DeflectedShape& shape) {
   }
   if (largest == shape.z.size() || !(orbit.major > 0.0)) return whirl;
   whirl.z = shape.z[largest];
-  whirl.direction = orbit.whirl > 0   ? WhirlDirection::kForward
-                    : orbit.whirl < 0 ? WhirlDirection::kBackward
-                                      : WhirlDirection::kLinear;
-  whirl.ratio = orbit.whirl * orbit.minor / orbit.major;
+  whirl.direction = orbit.whirl;
+  whirl.ratio = whirl_sign(orbit.whirl) * orbit.minor / orbit.major;
   const double x = std::abs(shape.x[largest]), y = std::abs(shape.y[largest]);
   whirl.plane = std::abs(x - y) <= kEqualPlanes * std::max(x, y) ? WhirlPlane::kNeither
                 : x > y                                          ? WhirlPlane::kX

@@ -25,7 +25,7 @@ void describe_shape(const FeAssembler& assembler,
                     const Eigen::VectorXcd& vector,
                     std::vector<std::complex<double>>* shape,
                     std::size_t* largest_motion_node,
-                    int* whirl) {
+                    Whirl* whirl) {
   shape->assign(assembler.dof_count(), 0.0);
   for (std::size_t a = 0; a < free_dofs.size(); ++a) (*shape)[free_dofs[a]] = vector(a);
   const std::size_t nodes = assembler.mesh().mesh_node_count();

@@ -25,7 +25,9 @@ Orbit whirl_orbit(std::complex<double> x, std::complex<double> y) {
   if (angle >= kPi) angle -= kPi;
   orbit.angle = angle;
   const double tolerance = 1e-12 * orbit.major;
-  orbit.whirl = f - b > tolerance ? 1 : (b - f > tolerance ? -1 : 0);
+  orbit.whirl = f - b > tolerance   ? Whirl::kForward
+                : b - f > tolerance ? Whirl::kBackward
+                                    : Whirl::kPlanar;
   return orbit;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_file.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {

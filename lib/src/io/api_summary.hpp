@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "rotor/analysis/separation_margin.hpp"
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 #include "rotor/io/output_folder.hpp"
 
 namespace rotor {

@@ -11,10 +11,6 @@ namespace {
 
 std::string number(double value) { return fmt::format("{}", value); }
 
-std::string whirl_name(int whirl) {
-  return whirl > 0 ? "forward" : whirl < 0 ? "backward" : "planar";
-}
-
 }  // namespace
 
 void write_campbell_csv(const Case& c, const CaseResults& results, const TextSink& sink) {
@@ -32,7 +28,8 @@ void write_campbell_csv(const Case& c, const CaseResults& results, const TextSin
       const DampedMode& mode = p.modes[m];
       csv.print("{},{},{},{},{},{},{}\n", speed, m + 1,
                 number(rad_per_s_to_rpm(mode.whirl_frequency)), number(mode.damping_ratio),
-                number(mode.log_decrement), mode.whirl, mode.unstable() ? "unstable" : "ok");
+                number(mode.log_decrement), whirl_sign(mode.whirl),
+                mode.unstable() ? "unstable" : "ok");
     }
   }
   csv.finish();
@@ -59,7 +56,7 @@ nlohmann::ordered_json campbell_summary(const Case& c, const CampbellDiagram& d)
   for (const CampbellDiagram::Crossing& x : d.crossings)
     crossings.push_back({{"mode", x.mode + 1},
                          {"speed_rpm", rad_per_s_to_rpm(x.spin_speed)},
-                         {"whirl", whirl_name(x.whirl)},
+                         {"whirl", to_string(x.whirl)},
                          {"log_decrement", x.log_decrement}});
   j["synchronous_crossings"] = crossings;
   j["unstable"] = !d.instabilities.empty() || d.unstable_point_count() > 0;
@@ -69,7 +66,7 @@ nlohmann::ordered_json campbell_summary(const Case& c, const CampbellDiagram& d)
     instabilities.push_back({{"mode", u.mode + 1},
                              {"onset_rpm", rad_per_s_to_rpm(u.spin_speed)},
                              {"whirl_frequency_rpm", rad_per_s_to_rpm(u.whirl_frequency)},
-                             {"whirl", whirl_name(u.whirl)},
+                             {"whirl", to_string(u.whirl)},
                              {"refined", u.refined}});
   j["instabilities"] = instabilities;
   ordered_json failed = ordered_json::array();

@@ -48,8 +48,8 @@ void write_response_rows(const Case& c, const UnbalanceResponse& r, const TextSi
         // -0 (a zero component reached through a negation) is written as 0.
         const auto z = [](double v) { return v == 0.0 ? 0.0 : v; };
         fmt::format_to(out, "{},{},{},{},{},{},{},{},{},{},{}\n", z(speed), node + 1, z(o.major),
-                       z(o.minor), z(o.angle * 180.0 / kPi), z(o.whirl), z(x.real()), z(x.imag()),
-                       z(y.real()), z(y.imag()), to_string(r.status[k]));
+                       z(o.minor), z(o.angle * 180.0 / kPi), z(whirl_sign(o.whirl)), z(x.real()),
+                       z(x.imag()), z(y.real()), z(y.imag()), to_string(r.status[k]));
       }
       if (buffer.size() >= kChunk) {
         sink(std::string_view(buffer.data(), buffer.size()));

@@ -11,16 +11,12 @@ namespace {
 
 std::string number(double value) { return fmt::format("{}", value == 0.0 ? 0.0 : value); }
 
-std::string whirl_name(int whirl) {
-  return whirl > 0 ? "forward" : whirl < 0 ? "backward" : "planar";
-}
-
 // The eight mode columns after analysis,speed_rpm,applied_cross_coupling.
 std::string mode_columns(std::size_t index, const DampedMode& mode) {
   return fmt::format(
       "{},{},{},{},{},{},{}", index + 1, number(rad_per_s_to_rpm(mode.whirl_frequency)),
       number(rad_per_s_to_rpm(mode.natural_frequency)), number(mode.damping_ratio),
-      number(mode.log_decrement), whirl_name(mode.whirl), mode.unstable() ? "unstable" : "ok");
+      number(mode.log_decrement), to_string(mode.whirl), mode.unstable() ? "unstable" : "ok");
 }
 
 void print_level1_point(ChunkedText& csv, double speed_rpm, double to_case, const Level1Point& p) {
@@ -120,7 +116,7 @@ nlohmann::ordered_json stability_summary(const Case& c, const StabilityResults& 
                        {"natural_frequency_rpm", rad_per_s_to_rpm(mode.natural_frequency)},
                        {"damping_ratio", mode.damping_ratio},
                        {"log_decrement", mode.log_decrement},
-                       {"whirl", whirl_name(mode.whirl)},
+                       {"whirl", to_string(mode.whirl)},
                        {"unstable", mode.unstable()}});
     }
     point["modes"] = modes;
@@ -136,7 +132,7 @@ nlohmann::ordered_json stability_summary(const Case& c, const StabilityResults& 
         "API 617 7th ed. (2002) 2.6.5.5-2.6.5.8 Level I screening (criteria and formula as "
         "publicly described; see docs/case-file.md)";
     level1["speed_rpm"] = rad_per_s_to_rpm(l.spin_speed);
-    level1["stiffness_unit"] = c.units.system == UnitSystem::kUS ? "lbf/in" : "N/m";
+    level1["stiffness_unit"] = unit_name(Quantity::kStiffness, c.units.system);
     ordered_json stages = ordered_json::array();
     for (std::size_t i = 0; i < l.stage_cross_coupling.size(); ++i)
       stages.push_back({{"stage", i + 1},

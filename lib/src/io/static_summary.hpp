@@ -3,8 +3,8 @@
 // rotor_io: it exposes nlohmann::json.
 #include <nlohmann/json.hpp>
 
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 
 namespace rotor {
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "rotor/io/case_file.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {

@@ -25,9 +25,9 @@ struct CampbellDiagram {
   // grid speeds where omega_d - Omega changes sign, refined by regula falsi (Illinois) on fresh
   // eigen solves to 1e-10 relative in speed. These are the damped synchronous critical speeds.
   struct Crossing {
-    std::size_t mode = 0;     // 0-based mode number (as followed, see above)
-    double spin_speed = 0.0;  // [rad/s]
-    int whirl = 0;            // of the mode at the crossing (+1 forward, -1 backward, 0)
+    std::size_t mode = 0;          // 0-based mode number (as followed, see above)
+    double spin_speed = 0.0;       // [rad/s]
+    Whirl whirl = Whirl::kPlanar;  // of the mode at the crossing
     double log_decrement = 0.0;
   };
   std::vector<Crossing> crossings;  // ascending speed
@@ -39,7 +39,7 @@ struct CampbellDiagram {
     std::size_t mode = 0;
     double spin_speed = 0.0;       // [rad/s]
     double whirl_frequency = 0.0;  // [rad/s] of the mode at onset
-    int whirl = 0;
+    Whirl whirl = Whirl::kPlanar;
     bool refined = false;
   };
   std::vector<InstabilityOnset> instabilities;  // ascending speed

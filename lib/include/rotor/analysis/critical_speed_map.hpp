@@ -6,12 +6,6 @@
 
 namespace rotor {
 
-// What a critical speed map (thesis section 5.1, Fig. 13) asks for.
-struct CriticalSpeedMapRequest {
-  std::vector<double> stiffness;  // support stiffnesses K [N/m], ascending
-  int modes = 3;                  // critical speeds per K
-};
-
 // Critical speeds against support stiffness: plain data.
 struct CriticalSpeedMap {
   std::vector<double> stiffness;  // [N/m], as requested

@@ -5,37 +5,13 @@
 #include <string_view>
 #include <vector>
 
+#include "rotor/analysis/critical_speed_request.hpp"
 #include "rotor/model/mesh.hpp"
 #include "rotor/model/rotor.hpp"
 #include "rotor/numerics/chain_member.hpp"
 #include "rotor/numerics/symmetric_band_matrix.hpp"
 
 namespace rotor {
-
-// How a bearing's stiffness enters the critical speed analysis (its damping and cross-coupled
-// stiffness are always left out: the analysis is of the undamped rotor).
-// - kXX, kYY, kMean: one isotropic stiffness per bearing (kxx, kyy or their mean) on u and on v;
-//   the isotropic simplification, whose critical speeds are the forward synchronous ones.
-// - kAnisotropic: kxx on u and kyy on v, the coupled x-y problem (class comment below): forward
-//   and backward critical speeds, both of every pair split by the anisotropy.
-enum class BearingStiffnessChoice { kXX, kYY, kMean, kAnisotropic };
-
-// "kxx", "kyy", "mean", "anisotropic"
-std::string_view to_string(BearingStiffnessChoice choice);
-
-struct CriticalSpeedOptions {
-  BearingStiffnessChoice bearing_stiffness = BearingStiffnessChoice::kMean;
-  // Bisection stops when the bracket of a critical speed is this small relative to the speed.
-  double relative_tolerance = 1e-12;
-};
-
-// What to look for: every critical speed below max_spin_speed, and/or the first `count`.
-// At least one of the two must be set (> 0).
-struct CriticalSpeedRequest {
-  double max_spin_speed = 0.0;  // [rad/s]; 0 = no limit
-  int count = 0;                // 0 = all below max_spin_speed
-  CriticalSpeedOptions options;
-};
 
 enum class CriticalSpeedStatus {
   kOk,

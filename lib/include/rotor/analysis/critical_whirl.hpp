@@ -2,18 +2,9 @@
 #include <string_view>
 
 #include "rotor/analysis/deflected_shape.hpp"
+#include "rotor/analysis/whirl.hpp"
 
 namespace rotor {
-
-// The way a critical speed's mode whirls, from its mode shape (critical_speed_shapes).
-enum class WhirlDirection {
-  kForward,   // travelled from +x toward +y, with the spin
-  kBackward,  // against the spin
-  kLinear,    // a straight line: one plane alone (anisotropic bearings, no gyroscopic coupling)
-};
-
-// "forward", "backward", "linear"
-std::string_view to_string(WhirlDirection direction);
 
 // The plane whose motion dominates a mode.
 enum class WhirlPlane {
@@ -26,7 +17,9 @@ enum class WhirlPlane {
 std::string_view to_string(WhirlPlane plane);
 
 struct CriticalWhirl {
-  WhirlDirection direction = WhirlDirection::kForward;
+  // The way the mode whirls, from its mode shape (critical_speed_shapes): kPlanar = one plane
+  // alone (anisotropic bearings, no gyroscopic coupling).
+  Whirl direction = Whirl::kForward;
   // Signed ellipticity minor / major semi-axis of the orbit at the sampled point of largest
   // orbit (largest major semi-axis): +1 circular forward, -1 circular backward, 0 linear, in
   // between elliptical. The orbit's direction may change along the rotor; this is where the

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rotor/analysis/whirl.hpp"
 #include "rotor/numerics/fe_assembly.hpp"
 
 namespace rotor {
@@ -45,7 +46,7 @@ struct DampedMode {
   // +1 forward, -1 backward, 0 planar: the direction in which the node of largest motion travels
   // its orbit, from the forward/backward circle split of (u, v) at that node (orbit.hpp); for a
   // mode with no displacement anywhere (a pure tilt), of (theta, psi) at the node of largest tilt.
-  int whirl = 0;
+  Whirl whirl = Whirl::kPlanar;
   std::size_t largest_motion_node = 0;  // mesh node whose orbit gave `whirl`
   // Complex amplitude of every global DOF (constrained DOFs 0), scaled so that the largest
   // displacement (u or v) is 1 (left unscaled for a pure tilt).
@@ -116,8 +117,8 @@ DampedModes dense_damped_modes(const FeAssembler& assembler,
 // omega = Omega with bearing damping dropped and bearing stiffness symmetrized). With no
 // gyroscopic term these are the natural frequencies of the non-rotating undamped rotor.
 struct FeCriticalSpeed {
-  double spin_speed = 0.0;  // [rad/s]
-  int whirl = 0;            // as DampedMode::whirl (arbitrary for degenerate x/y pairs)
+  double spin_speed = 0.0;       // [rad/s]
+  Whirl whirl = Whirl::kPlanar;  // as DampedMode::whirl (arbitrary for degenerate x/y pairs)
 };
 
 struct FeCriticalSpeeds {

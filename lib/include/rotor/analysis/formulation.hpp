@@ -2,7 +2,7 @@
 #include <optional>
 #include <string_view>
 
-#include "rotor/numerics/fe_assembly.hpp"
+#include "rotor/numerics/fe_options.hpp"
 
 namespace rotor {
 

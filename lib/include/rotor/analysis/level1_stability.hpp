@@ -6,6 +6,7 @@
 
 #include "rotor/analysis/applied_cross_coupling.hpp"
 #include "rotor/analysis/eigen_analysis.hpp"
+#include "rotor/analysis/stability_request.hpp"
 #include "rotor/numerics/fe_assembly.hpp"
 
 namespace rotor {
@@ -16,17 +17,6 @@ namespace rotor {
 // criteria below are those the standard's public descriptions give, checked for dimensional
 // consistency (level1_stability.cpp), and every verdict says which criteria it evaluated.
 
-// One compressor stage (impeller) for the anticipated cross-coupling.
-struct CompressorStage {
-  std::size_t node = 0;                // user node of the impeller, 0-based
-  double power = 0.0;                  // rated power of the stage P [W]
-  double impeller_diameter = 0.0;      // D_c [m]
-  double restrictive_dimension = 0.0;  // H_c [m]: the smaller of the diffuser and impeller
-                                       // discharge widths
-  double density_ratio = 1.0;          // rho_d / rho_s, discharge over suction gas density
-  double geometry_factor = 3.0;        // B_c: 3 for a centrifugal stage, 1.5 for an axial one
-};
-
 // The anticipated cross-coupling of one stage [N/m] at rated speed N [rad/s] (Wachel's
 // aerodynamic cross-coupling as API 617 states it):
 //   q_A = B_c T / (D_c H_c) (rho_d / rho_s),  T = P / N  the stage torque [N m].
@@ -35,17 +25,6 @@ struct CompressorStage {
 // 60 / (2 pi) = 9.549 and the units' powers of ten; here everything is SI, so C is 1 with N in
 // rad/s. Tested against the US form with C = 63 (level1_stability_test.cpp).
 double anticipated_cross_coupling(const CompressorStage& stage, double rated_speed);
-
-// What a Level I screening is run with.
-struct Level1Request {
-  std::vector<CompressorStage> stages;  // at least one
-  double spin_speed = 0.0;              // maximum continuous speed, the rated speed N [rad/s]
-  // User node where the applied cross-coupling acts (0-based); unset = the standard's place:
-  // mid-span (the user node nearest the middle of the outermost bearings) when every stage lies
-  // between the bearings, else each stage's own node, sharing Q in proportion to its q_A.
-  std::optional<std::size_t> node;
-  std::size_t points = 41;  // the log decrement curve, Q = 0 to 10 Q_A in equal steps
-};
 
 // The first forward mode (lowest whirl frequency with forward whirl, among the modes with a
 // damping ratio below 0.9: a heavily damped bearing root that the cross-coupling alone gives a

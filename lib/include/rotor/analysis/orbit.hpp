@@ -1,6 +1,8 @@
 #pragma once
 #include <complex>
 
+#include "rotor/analysis/whirl.hpp"
+
 namespace rotor {
 
 // The whirl ellipse traced by a node whose displacements are u(t) = Re(X e^{i omega t}),
@@ -16,7 +18,7 @@ struct Orbit {
   double angle = 0.0;  // angle of the major axis from +x toward +y [rad], in [0, pi)
   // +1 forward (travelled from +x toward +y, with the spin), -1 backward, 0 when the orbit
   // degenerates to a line or a point (|R_f| = |R_b| to 1e-12 of the major semi-axis).
-  int whirl = 0;
+  Whirl whirl = Whirl::kPlanar;
 };
 
 Orbit whirl_orbit(std::complex<double> x, std::complex<double> y);

@@ -5,17 +5,10 @@
 
 #include "rotor/analysis/eigen_analysis.hpp"
 #include "rotor/analysis/level1_stability.hpp"
+#include "rotor/analysis/stability_request.hpp"
 #include "rotor/numerics/fe_assembly.hpp"
 
 namespace rotor {
-
-// A case's [stability] table and [[stage]] tables (docs/case-file.md): the damped eigenvalues at
-// given speeds, and the API 617 Level I screening when stages are given.
-struct StabilityRequest {
-  std::vector<double> speeds_rpm;       // spin speeds of the damped mode table, as listed [rpm]
-  std::size_t modes = 6;                // modes per speed
-  std::optional<Level1Request> level1;  // with [[stage]] tables
-};
 
 // The stability results of a case.
 struct StabilityResults {

@@ -4,31 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "rotor/analysis/static_options.hpp"
 #include "rotor/model/rotor.hpp"
 #include "rotor/numerics/solve_status.hpp"
 
 namespace rotor {
-
-// What holds the rotor up in the static analysis.
-enum class StaticSupports {
-  // Each flexible bearing as a spring of its direct stiffness at its lowest table speed (kxx in
-  // x, kyy in y: the speed-0 value for a constant bearing, the first row of a tabulated one;
-  // cross-coupling left out, so that the planes are independent), rigid bearings rigid.
-  kBearings,
-  // Every bearing rigid (w = 0): the reactions of the continuous beam on point supports.
-  kRigid,
-};
-
-std::string_view to_string(StaticSupports supports);  // "bearings", "rigid"
-
-struct StaticOptions {
-  // The acceleration of gravity in the lateral plane (x, y) [m/s^2]; its axial component has no
-  // lateral effect and is not kept. Default -y at standard gravity.
-  Eigen::Vector2d gravity = Eigen::Vector2d(0.0, -9.80665);
-  StaticSupports supports = StaticSupports::kBearings;
-  // Equal intervals each section is sampled at for the diagrams (>= 1).
-  int samples_per_section = 10;
-};
 
 // The static solution of the rotor under its own weight: the shaft's distributed weight
 // (mass per length, added mass included, times g), the disks' weight (point masses are disks

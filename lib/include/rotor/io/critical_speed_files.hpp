@@ -1,8 +1,8 @@
 #pragma once
 #include <string>
 
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 #include "rotor/io/output_folder.hpp"
 
 namespace rotor {

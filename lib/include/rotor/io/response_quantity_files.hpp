@@ -4,8 +4,8 @@
 // round-trip text), never NaN: a singular speed's numeric fields are empty.
 #include <string>
 
+#include "rotor/case.hpp"
 #include "rotor/case_results.hpp"
-#include "rotor/io/case_file.hpp"
 #include "rotor/io/output_folder.hpp"
 
 namespace rotor {

@@ -9,19 +9,10 @@
 #include "rotor/numerics/band_matrix.hpp"
 #include "rotor/numerics/fe_band_system.hpp"
 #include "rotor/numerics/fe_beam_element.hpp"
+#include "rotor/numerics/fe_options.hpp"
 #include "rotor/numerics/system_assembler.hpp"
 
 namespace rotor {
-
-// How a rotor is discretized by finite elements.
-struct FeOptions {
-  // Equal elements per shaft section; 0 = each section's own `elements` (Section::elements).
-  int elements_per_section = 0;
-  BeamTheory beam = BeamTheory::kEulerBernoulli;
-  // The shaft's gyroscopic couple (kRayleigh, kTimoshenko); false drops it ([analysis]
-  // shaft_gyroscopic), for comparison with non-rotating results. Disks keep theirs.
-  bool shaft_gyroscopic = true;
-};
 
 // The second-order system of the finite element model over its free DOFs (rigid-bearing DOFs
 // removed), for spin speed Omega [rad/s]:
