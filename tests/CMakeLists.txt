@@ -29,6 +29,7 @@ rotor_add_test(element_stiffness_test SOURCES element_stiffness_test.cpp LIBS ro
 rotor_add_test(timoshenko_element_test SOURCES timoshenko_element_test.cpp LIBS rotor::core)
 rotor_add_test(exact_timoshenko_response_test SOURCES exact_timoshenko_response_test.cpp LIBS rotor::core)
 rotor_add_test(forward_whirl_count_test SOURCES forward_whirl_count_test.cpp LIBS rotor::core)
+rotor_add_test(critical_speeds_timoshenko_test SOURCES critical_speeds_timoshenko_test.cpp LIBS rotor::io)
 rotor_add_test(short_bearing_test SOURCES short_bearing_test.cpp LIBS rotor::core)
 rotor_add_test(plain_bearing_test SOURCES plain_bearing_test.cpp LIBS rotor::core)
 rotor_add_test(fluid_film_bearings_test SOURCES fluid_film_bearings_test.cpp LIBS rotor::io)

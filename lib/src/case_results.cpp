@@ -127,10 +127,13 @@ CaseResults run_case(const Case& c, const ProgressCallback& progress) {
     for (double rpm : c.campbell_rpm) spin_speeds.push_back(rpm_to_rad_per_s(rpm));
     results.campbell = campbell_diagram(c.rotor, c.analysis.fe, spin_speeds, c.campbell_modes);
   }
-  if (c.critical_speeds) {  // always the exact model (critical_speeds.hpp)
-    results.critical_speeds = critical_speeds(c.rotor, *c.critical_speeds);
-    results.critical_shapes = critical_speed_shapes(c.rotor, results.critical_speeds->spin_speeds,
-                                                    c.critical_speeds->options);
+  if (c.critical_speeds) {  // always the exact model (critical_speeds.hpp), of [analysis] beam
+    CriticalSpeedRequest request = *c.critical_speeds;
+    request.options.beam = c.analysis.fe.beam;
+    request.options.shaft_gyroscopic = c.analysis.fe.shaft_gyroscopic;
+    results.critical_speeds = critical_speeds(c.rotor, request);
+    results.critical_shapes =
+        critical_speed_shapes(c.rotor, results.critical_speeds->spin_speeds, request.options);
     for (const DeflectedShape& shape : results.critical_shapes) {
       const CriticalWhirl whirl = critical_whirl(shape);
       results.critical_whirls.push_back(whirl);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "rotor/analysis/forward_whirl_count.hpp"
 #include "rotor/conventions.hpp"
 #include "rotor/numerics/element_stiffness.hpp"
 #include "rotor/numerics/transfer_matrix.hpp"
@@ -179,6 +180,14 @@ CriticalSpeedSolver::CriticalSpeedSolver(const Rotor& rotor,
   for (const Disk& d : rotor.disks) point_node_[mesh_.mesh_node_of_user[d.node]] = true;
   for (const Bearing& b : rotor.bearings) point_node_[mesh_.mesh_node_of_user[b.node]] = true;
   for (const Seal& s : rotor.seals) point_node_[mesh_.mesh_node_of_user[s.node]] = true;
+  if (options_.beam != BeamTheory::kEulerBernoulli) {
+    // The coupled x-y problem is Bernoulli-Euler only (CriticalSpeedOptions::beam); the case file
+    // refuses the combination, so reaching it is a programmer error.
+    assert(!coupled());
+    for (const Element& e : mesh_.elements)
+      element_properties_.push_back(shaft_section_properties(
+          rotor.sections[e.section], e.length, options_.beam, options_.shaft_gyroscopic));
+  }
 }
 
 void CriticalSpeedSolver::build_members(double spin_speed) {
@@ -260,16 +269,32 @@ void CriticalSpeedSolver::assemble(double spin_speed, SymmetricBandMatrix& d) co
     if (ri < 0 || rj < 0) return;  // a rigid constraint removes the DOF
     d.add(static_cast<std::size_t>(ri), static_cast<std::size_t>(rj), value);
   };
-  for (const Element& e : mesh_.elements)
-    add_shaft(exact_element_stiffness(e.length, e.bending_stiffness, e.mass_per_length, spin_speed),
-              e.left_node, planes_, add);
+  for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
+    const Element& e = mesh_.elements[i];
+    // Non-Euler: the forward synchronous component (omega = Omega, sigma = +1), real and
+    // symmetric on (W, B), B the rotation of the cross-section (timoshenko_element.hpp).
+    add_shaft(
+        options_.beam == BeamTheory::kEulerBernoulli
+            ? exact_element_stiffness(e.length, e.bending_stiffness, e.mass_per_length, spin_speed)
+            : whirl_component_stiffness(element_properties_[i], spin_speed, spin_speed, +1),
+        e.left_node, planes_, add);
+  }
   add_point_effects(
       *rotor_, planes_, options_.bearing_stiffness, spin_speed,
       [&](std::size_t user) { return mesh_.mesh_node_of_user[user]; },
       [&](const Bearing& b, int plane) { return plane_stiffness(b, spin_speed, plane); }, add);
 }
 
+int CriticalSpeedSolver::raw_non_euler_count(double spin_speed, bool* reliable) const {
+  const ForwardWhirlCount c = forward_whirl_count_below(
+      *rotor_, options_.beam, options_.shaft_gyroscopic, options_.bearing_stiffness, spin_speed);
+  *reliable = c.reliable;
+  return c.count;
+}
+
 int CriticalSpeedSolver::raw_count(double spin_speed, bool* reliable) {
+  if (options_.beam != BeamTheory::kEulerBernoulli)
+    return raw_non_euler_count(spin_speed, reliable);
   *reliable = true;
   build_members(spin_speed);
   const std::size_t nodes = members_.size() + 1;
@@ -419,6 +444,10 @@ int CriticalSpeedSolver::zero_speed_modes() {
     m(0, 1) += rho_a * (b * b - a * a) / 2.0;
     m(1, 1) += rho_a * (b * b * b - a * a * a) / 3.0;
   }
+  // A Rayleigh or Timoshenko shaft's rotary inertia in forward whirl (forward_whirl_count.hpp:
+  // -rho I with its gyroscopic couple, +rho I without), on the rigid rotation's unit slope.
+  for (const ShaftSectionProperties& p : element_properties_)
+    m(1, 1) += p.rotary_inertia_per_length * (p.gyroscopic ? -1.0 : 1.0) * p.length;
   for (const Disk& d : rotor_->disks) {
     const double r = z_user[d.node] - z_ref;
     m(0, 0) += d.mass;

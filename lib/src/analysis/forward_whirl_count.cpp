@@ -32,6 +32,20 @@ double direct_stiffness(const Bearing& b, double spin_speed, BearingStiffnessCho
   return 0.0;
 }
 
+// The isotropic value of a 2 x 2 coefficient matrix that `choice` stands for.
+double chosen(const Eigen::Matrix2d& k, BearingStiffnessChoice choice) {
+  switch (choice) {
+    case BearingStiffnessChoice::kXX:
+      return k(0, 0);
+    case BearingStiffnessChoice::kYY:
+      return k(1, 1);
+    case BearingStiffnessChoice::kMean:
+    case BearingStiffnessChoice::kAnisotropic:
+      return 0.5 * (k(0, 0) + k(1, 1));
+  }
+  return 0.0;
+}
+
 // Forward synchronous effective rotary coefficient of the shaft: rho I (1 - 2) with gyroscopics.
 double effective_rotary(const ShaftSectionProperties& s) {
   return s.rotary_inertia_per_length * (s.gyroscopic ? -1.0 : 1.0);
@@ -131,6 +145,14 @@ ForwardWhirlCount forward_whirl_count_below(const Rotor& rotor,
     if (b.rigid) continue;
     const std::size_t m = first_node[b.node];
     add(2 * m, 2 * m, direct_stiffness(b, spin_speed, bearing_stiffness));
+  }
+  // A seal as in the Bernoulli-Euler count (critical_speeds.hpp): its direct stiffness less its
+  // direct added mass times Omega^2, of the same choice.
+  for (const Seal& seal : rotor.seals) {
+    const std::size_t m = first_node[seal.node];
+    add(2 * m, 2 * m,
+        direct_stiffness(seal.table, spin_speed, bearing_stiffness) -
+            chosen(seal.added_mass, bearing_stiffness) * w2);
   }
   const InertiaCount inertia = d.inertia();
   result.count = inertia.negative;  // + J0 = 0 by the pieces' certificate

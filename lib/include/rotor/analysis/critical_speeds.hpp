@@ -8,7 +8,9 @@
 #include "rotor/model/mesh.hpp"
 #include "rotor/model/rotor.hpp"
 #include "rotor/numerics/chain_member.hpp"
+#include "rotor/numerics/fe_beam_element.hpp"
 #include "rotor/numerics/symmetric_band_matrix.hpp"
+#include "rotor/numerics/timoshenko_element.hpp"
 
 namespace rotor {
 
@@ -27,6 +29,13 @@ struct CriticalSpeedOptions {
   BearingStiffnessChoice bearing_stiffness = BearingStiffnessChoice::kMean;
   // Bisection stops when the bracket of a critical speed is this small relative to the speed.
   double relative_tolerance = 1e-12;
+  // The shaft's beam theory ([analysis] beam): kEulerBernoulli, the exact elements of
+  // element_stiffness.hpp and the member count below; kRayleigh or kTimoshenko, the exact
+  // forward synchronous component of timoshenko_element.hpp and the count of
+  // forward_whirl_count.hpp (one-plane choices only: the coupled x-y problem is Bernoulli-Euler).
+  BeamTheory beam = BeamTheory::kEulerBernoulli;
+  // The shaft's own gyroscopic couple (non-Euler theories; [analysis] shaft_gyroscopic).
+  bool shaft_gyroscopic = true;
 };
 
 // What to look for: every critical speed below max_spin_speed, and/or the first `count`.
@@ -216,6 +225,8 @@ class CriticalSpeedSolver {
   };
 
   void build_members(double spin_speed);
+  // raw_count for a Rayleigh or Timoshenko shaft (forward_whirl_count.hpp).
+  int raw_non_euler_count(double spin_speed, bool* reliable) const;
   int coupled_zero_speed_modes() const;
   int raw_count(double spin_speed, bool* reliable);
   void bisect(double a, int count_a, double b, int count_b, int wanted, std::vector<double>& out);
@@ -234,6 +245,8 @@ class CriticalSpeedSolver {
   // Speed-independent data of the count: per mesh element x / sqrt(Omega) [s^(1/2)]; per mesh node
   // whether a disk or bearing acts there (or the shaft ends), so that it must stay a count node.
   std::vector<double> x_per_root_omega_;
+  // Per mesh element, its section's properties under options_.beam (non-Euler theories only).
+  std::vector<ShaftSectionProperties> element_properties_;
   std::vector<bool> point_node_;
   // The count's workspace at its last trial speed.
   std::vector<UniformPiece> pieces_;
