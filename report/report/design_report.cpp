@@ -196,6 +196,16 @@ BuiltReport build_design_report(const Case& c,
   model.set("has_source", !c.source.empty());
   model.set("one_mass", c.one_mass.has_value());
   model.set("units", std::string(to_string(c.units.system)));
+  // The shaft's beam theory of every analysis ([analysis] beam, docs/case-file.md).
+  const bool euler = c.analysis.fe.beam == BeamTheory::kEulerBernoulli;
+  model.set("beam",
+            euler ? std::string("Bernoulli–Euler (no shear deformation, no shaft rotary inertia)")
+            : c.analysis.fe.beam == BeamTheory::kRayleigh
+                ? std::string("Rayleigh (shaft rotary inertia, no shear deformation)")
+                : std::string("Timoshenko (shear deformation and shaft rotary inertia)"));
+  model.set("beam_gyroscopic", !euler && c.analysis.fe.shaft_gyroscopic);
+  model.set("beam_no_gyroscopic", !euler && !c.analysis.fe.shaft_gyroscopic);
+  model.set("beam_partial", !euler);  // docs/case-file.md: analyses not yet of the theory
   ReportSection rotor_section{
       "model", "Rotor model", {prose_block(render_prose("prose/design_model.md", model))}};
   for (Block& b : blocks_of(figures::StandardFigure::Kind::kSchematic))
