@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "rotor/numerics/fe_beam_element.hpp"  // BeamTheory
+
 namespace rotor {
 
 // How a bearing's stiffness enters the critical speed analysis (its damping and cross-coupled
@@ -22,6 +24,13 @@ struct CriticalSpeedOptions {
   BearingStiffnessChoice bearing_stiffness = BearingStiffnessChoice::kMean;
   // Bisection stops when the bracket of a critical speed is this small relative to the speed.
   double relative_tolerance = 1e-12;
+  // The shaft's beam theory ([analysis] beam): kEulerBernoulli, the exact elements of
+  // element_stiffness.hpp and the member count of critical_speeds.hpp; kRayleigh or kTimoshenko,
+  // the exact forward synchronous component of timoshenko_element.hpp and the count of
+  // forward_whirl_count.hpp (one-plane choices only: the coupled x-y problem is Bernoulli-Euler).
+  BeamTheory beam = BeamTheory::kEulerBernoulli;
+  // The shaft's own gyroscopic couple (non-Euler theories; [analysis] shaft_gyroscopic).
+  bool shaft_gyroscopic = true;
 };
 
 // What to look for: every critical speed below max_spin_speed, and/or the first `count`.

@@ -9,7 +9,9 @@
 #include "rotor/model/mesh.hpp"
 #include "rotor/model/rotor.hpp"
 #include "rotor/numerics/chain_member.hpp"
+#include "rotor/numerics/fe_beam_element.hpp"
 #include "rotor/numerics/symmetric_band_matrix.hpp"
+#include "rotor/numerics/timoshenko_element.hpp"
 
 namespace rotor {
 
@@ -192,6 +194,8 @@ class CriticalSpeedSolver {
   };
 
   void build_members(double spin_speed);
+  // raw_count for a Rayleigh or Timoshenko shaft (forward_whirl_count.hpp).
+  int raw_non_euler_count(double spin_speed, bool* reliable) const;
   int coupled_zero_speed_modes() const;
   int raw_count(double spin_speed, bool* reliable);
   void bisect(double a, int count_a, double b, int count_b, int wanted, std::vector<double>& out);
@@ -210,6 +214,8 @@ class CriticalSpeedSolver {
   // Speed-independent data of the count: per mesh element x / sqrt(Omega) [s^(1/2)]; per mesh node
   // whether a disk or bearing acts there (or the shaft ends), so that it must stay a count node.
   std::vector<double> x_per_root_omega_;
+  // Per mesh element, its section's properties under options_.beam (non-Euler theories only).
+  std::vector<ShaftSectionProperties> element_properties_;
   std::vector<bool> point_node_;
   // The count's workspace at its last trial speed.
   std::vector<UniformPiece> pieces_;
