@@ -27,6 +27,7 @@ add_library(rotor_report STATIC
   figures/shape_figure.cpp
   figures/bearing_figure.cpp
   figures/standard_figures.cpp
+  report/data_uri.cpp
   report/markdown.cpp
   report/render.cpp
   report/common_sections.cpp
@@ -47,6 +48,7 @@ add_executable(rotor
   cli/progress.cpp
   cli/plot_command.cpp
   cli/report_command.cpp
+  cli/pdf_printer.cpp
   cli/result_warnings.cpp
 )
 target_link_libraries(rotor PRIVATE rotor::io rotor::report CLI11::CLI11 fmt::fmt rotor_warnings)

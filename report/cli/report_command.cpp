@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "figures/figure_file.hpp"
+#include "pdf_printer.hpp"
 #include "report/definition.hpp"
 #include "report/definition_report.hpp"
 #include "report/design_report.hpp"
@@ -25,16 +26,32 @@ namespace fs = std::filesystem;
 struct ReportOptions {
   std::string path;
   CommonOptions common;
+  bool html_links = false;  // --html-links: report.html links figures/*.svg instead of holding them
+  bool pdf = false;         // --pdf: report.pdf printed from report.html
+  std::filesystem::path chromium{};  // found before any solving when --pdf is given
 };
 
-void write_report(const OutputFolder& folder, const report::BuiltReport& built) {
-  for (const figures::FigureFile& f : built.figures)
-    figures::write_figure(f, folder.staging() / "figures");
-  folder.write("report.html", report::render_html(built.document));
+// Figures, report.html, report.md and (with --pdf) report.pdf into the staging folder: the PDF is
+// printed from the staged report.html, so a failed print leaves nothing behind (the folder is
+// not committed).
+void write_report(const OutputFolder& folder,
+                  const report::BuiltReport& built,
+                  const ReportOptions& options) {
+  report::HtmlFigures html_figures;
+  html_figures.form = options.html_links ? report::HtmlFigures::Form::kLinked
+                                         : report::HtmlFigures::Form::kEmbedded;
+  for (const figures::FigureFile& f : built.figures) {
+    std::string svg = figures::write_figure(f, folder.staging() / "figures");
+    if (!options.html_links) html_figures.svg_by_stem.emplace(f.stem, std::move(svg));
+  }
+  folder.write("report.html", report::render_html(built.document, html_figures));
   folder.write("report.md", report::render_markdown(built.document));
+  if (options.pdf)
+    folder.write("report.pdf", print_pdf(options.chromium, folder.staging() / "report.html"));
 }
 
-int definition_report(const std::string& path, const CommonOptions& common) {
+int definition_report(const std::string& path, const ReportOptions& options) {
+  const CommonOptions& common = options.common;
   const report::ReportDefinition definition = report::load_report_definition(path);
   OutputFolder::check_location(common.out_dir, definition.name);  // a bad --out costs no solve
   Evaluator evaluator(fs::path(path).parent_path());
@@ -43,7 +60,7 @@ int definition_report(const std::string& path, const CommonOptions& common) {
   report::check_case_references(definition, evaluator);
   const report::BuiltReport built = report::build_definition_report(definition, evaluator);
   OutputFolder folder(common.out_dir, definition.name);
-  write_report(folder, built);
+  write_report(folder, built, options);
   folder.commit();
   if (!common.quiet)
     fmt::print("{}: {} figures -> {}\n", definition.name, built.figures.size(),
@@ -60,7 +77,8 @@ int definition_report(const std::string& path, const CommonOptions& common) {
   return kSuccess;
 }
 
-int design_report(const SourceText& source, const CommonOptions& common) {
+int design_report(const SourceText& source, const ReportOptions& options) {
+  const CommonOptions& common = options.common;
   const Case c = parse_case(source.text, source.path);
   OutputFolder::check_location(common.out_dir, c.name);  // a bad --out costs no solve
   const CaseResults results = run_case(c);
@@ -68,7 +86,7 @@ int design_report(const SourceText& source, const CommonOptions& common) {
       report::build_design_report(c, results, content_hash(source.text));
   OutputFolder folder(common.out_dir, c.name);
   write_result_files(c, results, folder);
-  write_report(folder, built);
+  write_report(folder, built, options);
   folder.commit();
   if (!common.quiet)
     fmt::print("{}: design report, {} figures -> {}\n", c.name, built.figures.size(),
@@ -76,7 +94,8 @@ int design_report(const SourceText& source, const CommonOptions& common) {
   return warn_about_results(c, results);
 }
 
-int report(const ReportOptions& options) {
+int report(ReportOptions options) {
+  if (options.pdf) options.chromium = find_chromium();  // a missing browser costs no solve
   std::string path = options.path;
   if (fs::is_directory(path)) path = (fs::path(path) / "report.toml").string();
   const SourceText source = read_source(path);
@@ -86,8 +105,8 @@ int report(const ReportOptions& options) {
   const toml::table root = parse_toml(source);
   const bool named_as_definition = fs::path(path).filename() == "report.toml";
   if (root.contains("report") || (named_as_definition && !root.contains("case")))
-    return definition_report(path, options.common);
-  return design_report(source, options.common);
+    return definition_report(path, options);
+  return design_report(source, options);
 }
 
 }  // namespace
@@ -96,8 +115,9 @@ void add_report_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* command = app.add_subcommand(
       "report",
-      "Write a report as OUT/<name>/report.html (one self-contained file; figures beside it in "
-      "figures/) and report.md (GitHub-flavoured Markdown). PATH is a report definition (a TOML "
+      "Write a report as OUT/<name>/report.html (one self-contained file: its figures inside it; "
+      "also as PNG and SVG in figures/), report.md (GitHub-flavoured Markdown linking "
+      "figures/*.png) and, with --pdf, report.pdf. PATH is a report definition (a TOML "
       "file with a [report] table, or a folder holding report.toml, such as cases/thesis: the "
       "thesis report, docs/report-definition.md) or a case file (a design report: model, critical "
       "speeds and mode shapes, Bode plots at every station, orbits at the peaks, amplification "
@@ -107,6 +127,12 @@ void add_report_command(CLI::App& app, Action& action) {
                    "Report definition, folder with report.toml, or case file")
       ->required();
   command->add_option("--out", options->common.out_dir, "Output folder (default: out)");
+  command->add_flag("--html-links", options->html_links,
+                    "report.html links its figures (figures/*.svg beside it) instead of holding "
+                    "them: a smaller file that is no longer self-contained");
+  command->add_flag("--pdf", options->pdf,
+                    "Also write report.pdf (A4), printed from report.html by headless Chromium "
+                    "(chromium on PATH; without it, exit code 2 before any solving)");
   command->add_flag("-q,--quiet", options->common.quiet, "Print nothing but warnings and errors");
   command->callback([options, &action] { action = [options] { return report(*options); }; });
 }

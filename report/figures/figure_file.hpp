@@ -25,7 +25,8 @@ struct FigureFile {
 };
 
 // Renders `file` as DIR/stem.png and DIR/stem.svg (byte-identical on every run; rotor::plot
-// guarantees it). Throws std::runtime_error on I/O failure.
-void write_figure(const FigureFile& file, const std::filesystem::path& dir);
+// guarantees it) and returns the SVG text written, for a report that embeds its figures. Throws
+// std::runtime_error on I/O failure.
+std::string write_figure(const FigureFile& file, const std::filesystem::path& dir);
 
 }  // namespace rotor::figures

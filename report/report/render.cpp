@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "report/data_uri.hpp"
 #include "report/markdown.hpp"
 #include "report/templates.hpp"
 #include "rotor/plot/control_characters.hpp"
@@ -100,7 +101,17 @@ data table_data(const Table& t, Format format) {
   return d;
 }
 
-data figure_data(const Figure& f, Format format) {
+// The <img> source of a figure in report.html: figures/<stem>.svg, or its SVG as a data: URI.
+std::string html_image_source(const Figure& f, const HtmlFigures& figures) {
+  if (figures.form == HtmlFigures::Form::kLinked) return "figures/" + f.stem + ".svg";
+  const auto it = figures.svg_by_stem.find(f.stem);
+  if (it == figures.svg_by_stem.end())
+    throw std::logic_error(fmt::format("report figure '{}' has no SVG to embed", f.stem));
+  return data_uri("image/svg+xml", it->second);
+}
+
+// `html` is the HTML's figure form; nullptr for Markdown (which links figures/<stem>.png).
+data figure_data(const Figure& f, Format format, const HtmlFigures* html) {
   data d;
   d.set("id", f.id);
   d.set("number", f.number);
@@ -108,6 +119,7 @@ data figure_data(const Figure& f, Format format) {
   d.set("caption", f.caption);
   d.set("has_image", !f.stem.empty());
   d.set("stem", f.stem);
+  if (html != nullptr && !f.stem.empty()) d.set("src", html_image_source(f, *html));
   // The SVG is laid out in points (PNG pixels * 72 / 150 dpi); shown at that size in CSS pixels
   // (96 per inch) it prints at 100 %, the size its text was set for.
   d.set("width_css", fmt::format("{:.0f}", f.width_px * 96.0 / 150.0));
@@ -118,7 +130,7 @@ data figure_data(const Figure& f, Format format) {
   return d;
 }
 
-data document_data(const Document& doc, Format format) {
+data document_data(const Document& doc, Format format, const HtmlFigures* html) {
   data d;
   add_partials(d);
   d.set("title", doc.title);
@@ -148,7 +160,7 @@ data document_data(const Document& doc, Format format) {
       bd.set("is_figure", b.kind == Block::Kind::kFigure);
       bd.set("is_table", b.kind == Block::Kind::kTable);
       if (b.kind == Block::Kind::kProse) bd.set("prose", markdown_field(b.markdown, format));
-      if (b.kind == Block::Kind::kFigure) bd.set("figure", figure_data(b.figure, format));
+      if (b.kind == Block::Kind::kFigure) bd.set("figure", figure_data(b.figure, format, html));
       if (b.kind == Block::Kind::kTable) bd.set("table", table_data(b.table, format));
       blocks.push_back(bd);
     }
@@ -201,13 +213,14 @@ std::string escape_html(std::string_view text) {
   return out;
 }
 
-std::string render_html(const Document& document) {
-  return render_template("report.html", document_data(document, Format::kHtml), Format::kHtml);
+std::string render_html(const Document& document, const HtmlFigures& figures) {
+  return render_template("report.html", document_data(document, Format::kHtml, &figures),
+                         Format::kHtml);
 }
 
 std::string render_markdown(const Document& document) {
-  const std::string md =
-      render_template("report.md", document_data(document, Format::kMarkdown), Format::kMarkdown);
+  const std::string md = render_template(
+      "report.md", document_data(document, Format::kMarkdown, nullptr), Format::kMarkdown);
   // Mustache sections leave blank lines where they render nothing; one blank line between blocks
   // is all Markdown needs (whitespace only: no text is added or removed).
   std::string tidy;

@@ -276,10 +276,10 @@ void render_png(const Figure& figure,
   write_atomically(path, bytes);
 }
 
-void render_svg(const Figure& figure,
-                const std::filesystem::path& path,
-                double width_pt,
-                double height_pt) {
+std::string render_svg(const Figure& figure,
+                       const std::filesystem::path& path,
+                       double width_pt,
+                       double height_pt) {
   if (!(width_pt > 0.0) || !(height_pt > 0.0)) {
     throw std::invalid_argument("rotor::plot::render_svg: size must be positive");
   }
@@ -302,7 +302,9 @@ void render_svg(const Figure& figure,
   }
   cairo_surface_destroy(surface);
   check(status, path, "render");
-  write_atomically(path, renumber_surface_ids(bytes));
+  std::string svg = renumber_surface_ids(bytes);
+  write_atomically(path, svg);
+  return svg;
 }
 
 }  // namespace rotor::plot

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "rotor/plot/canvas.hpp"
 #include "rotor/plot/figure.hpp"
@@ -50,10 +51,10 @@ void render_png(const Figure& figure,
 
 // Writes `figure` as SVG with width/height attributes of width_pt x height_pt points. Cairo's
 // per-process surface ids are renumbered from 1, so the same figure gives identical bytes in
-// any run. Same failure contract as render_png.
-void render_svg(const Figure& figure,
-                const std::filesystem::path& path,
-                double width_pt,
-                double height_pt);
+// any run. Same failure contract as render_png. Returns the SVG text written (a report embeds it).
+std::string render_svg(const Figure& figure,
+                       const std::filesystem::path& path,
+                       double width_pt,
+                       double height_pt);
 
 }  // namespace rotor::plot
