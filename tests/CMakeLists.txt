@@ -94,6 +94,8 @@ rotor_add_test(report_evaluator_test SOURCES report_evaluator_test.cpp LIBS roto
 rotor_add_test(bode_stations_test SOURCES bode_stations_test.cpp LIBS rotor::report LABELS report)
 rotor_add_test(report_command_test SOURCES report_command_test.cpp LABELS report)
 rotor_add_test(report_browser_test SOURCES report_browser_test.cpp LABELS report browser)
+rotor_add_test(report_print_test SOURCES report_print_test.cpp LABELS report browser TIMEOUT 900)
+rotor_add_test(data_uri_test SOURCES data_uri_test.cpp LIBS rotor::report LABELS report)
 rotor_add_test(golden_report_test SOURCES golden_report_test.cpp LABELS report golden)
 # run, plot and report agree: the same result files, and report.md prints summary.json's numbers.
 rotor_add_test(result_consistency_test SOURCES result_consistency_test.cpp
@@ -101,7 +103,7 @@ rotor_add_test(result_consistency_test SOURCES result_consistency_test.cpp
 # Every case of cases/examples/ runs.
 rotor_add_test(examples_test SOURCES examples_test.cpp LIBS nlohmann_json::nlohmann_json
                TIMEOUT 900)
-foreach(test report_command_test report_browser_test golden_report_test result_consistency_test
+foreach(test report_command_test report_browser_test report_print_test golden_report_test result_consistency_test
         examples_test)
   target_compile_definitions(${test} PRIVATE ROTOR_EXECUTABLE="$<TARGET_FILE:rotor>"
                              ROTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")

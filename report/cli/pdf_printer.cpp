@@ -143,6 +143,14 @@ void overwrite_strings(std::string& pdf, std::string_view key, std::string_view 
 }  // namespace
 
 fs::path find_chromium() {
+  if (const char* named = std::getenv("ROTOR_CHROMIUM"); named != nullptr && *named != '\0') {
+    if (!is_executable_file(named))
+      throw InputError({}, fmt::format("--pdf: ROTOR_CHROMIUM names '{}', which is not an "
+                                       "executable file (it must be headless Chromium, which "
+                                       "prints the PDF)",
+                                       named));
+    return named;
+  }
   const char* path_variable = std::getenv("PATH");
   std::string_view dirs = path_variable != nullptr ? path_variable : "/usr/bin:/bin";
   for (const char* name : kChromiumNames) {

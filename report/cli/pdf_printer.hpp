@@ -11,7 +11,9 @@
 
 namespace rotor::cli {
 
-// The headless browser used for --pdf: the first of chromium, chromium-browser, google-chrome,
+// The headless browser used for --pdf: the program the environment variable ROTOR_CHROMIUM names
+// when it is set and not empty (an executable file, else rotor::InputError), else the first of
+// chromium, chromium-browser, google-chrome,
 // google-chrome-stable found on PATH (an executable regular file). Throws rotor::InputError (exit
 // code 2) naming them when none is, so the command fails before any solving and writes nothing.
 std::filesystem::path find_chromium();

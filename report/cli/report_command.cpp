@@ -130,9 +130,11 @@ void add_report_command(CLI::App& app, Action& action) {
   command->add_flag("--html-links", options->html_links,
                     "report.html links its figures (figures/*.svg beside it) instead of holding "
                     "them: a smaller file that is no longer self-contained");
-  command->add_flag("--pdf", options->pdf,
-                    "Also write report.pdf (A4), printed from report.html by headless Chromium "
-                    "(chromium on PATH; without it, exit code 2 before any solving)");
+  command->add_flag(
+      "--pdf", options->pdf,
+      "Also write report.pdf (A4), printed from report.html by headless Chromium "
+      "(chromium on PATH, or the program ROTOR_CHROMIUM names; without it, exit code 2 "
+      "before any solving)");
   command->add_flag("-q,--quiet", options->common.quiet, "Print nothing but warnings and errors");
   command->callback([options, &action] { action = [options] { return report(*options); }; });
 }
