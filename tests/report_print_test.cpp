@@ -1,5 +1,6 @@
 // The design report as a reader gets it, in a real browser: headless Chromium opens report.html
-// of an API 684 study (cases/examples/api-compressor.toml) and of a thesis case, and `--pdf`
+// of an API 684 study (cases/examples/api-compressor.toml), of a thesis case and the thesis
+// report (cases/thesis), and `--pdf`
 // prints it. Checked: the page makes no request but for data: URIs (the Resource Timing list of
 // everything the page fetched, and every src/href in the DOM), no image is broken, no table is
 // wider than an A4 portrait page under the print stylesheet, the PDF is A4 with one tagged figure
@@ -102,8 +103,8 @@ std::string verdict(const std::string& dom) {
   return dom.substr(at + open.size(), end - at - open.size());
 }
 
-// Writes the design report of `case_file` with --pdf into kOut/<tag>, and checks it in the
-// browser and in the PDF.
+// Writes the report of `case_file` (a case file or a report definition's folder) with --pdf into
+// kOut/<tag>, and checks it in the browser and in the PDF.
 void check_printed_report(const std::string& case_file,
                           const std::string& name,
                           const std::string& tag) {
@@ -162,7 +163,8 @@ void check_printed_report(const std::string& case_file,
     EXPECT_NEAR(std::stod((*it)[2]), 841.89, 1.0);  // 297 mm
   }
   EXPECT_GE(pages, 2u);
-  EXPECT_EQ(count(pdf, "/S /Figure\n/Alt ("), images);
+  // The alternative text is a literal string, or UTF-16 hex when it has non-ASCII characters.
+  EXPECT_EQ(count(pdf, "/S /Figure\n/Alt (") + count(pdf, "/S /Figure\n/Alt <FEFF"), images);
   EXPECT_EQ(pdf.find("/CreationDate (D:2"), std::string::npos) << "print date left in the PDF";
 }
 
@@ -191,6 +193,14 @@ TEST(PrintedReport, ThesisCaseIsSelfContainedFitsA4AndPrintsTheSameBytesTwice) {
       << "report.pdf differs between two runs";
   EXPECT_TRUE(read(again / "case4-three-disk" / "report.html") ==
               read(kOut / "thesis" / "case4-three-disk" / "report.html"));
+}
+
+// The thesis report (cases/thesis/report.toml), whose comparison tables are the widest (Table 5:
+// eleven columns); numeric columns' headers must wrap in print for it to fit A4.
+TEST(PrintedReport, ThesisReportFitsA4) {
+  if (!have_chromium())
+    GTEST_SKIP() << "chromium is not installed (scripts/setup-deps installs it)";
+  check_printed_report(std::string(ROTOR_CASES_DIR) + "/thesis", "thesis", "thesis-report");
 }
 
 // --html-links keeps the linked form: every figure an <img> of figures/<stem>.svg beside it.
