@@ -56,6 +56,11 @@ add_library(rotor_core STATIC
 add_library(rotor::core ALIAS rotor_core)
 target_include_directories(rotor_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(rotor_core PUBLIC cxx_std_20)
+# Parallelism is over spin speeds (OpenMP loops in the analyses), never inside one product: the
+# products are small (a Krylov basis times its Ritz vectors), and Eigen's own OpenMP GEMM beside
+# the speed loop only spins its threads. PUBLIC so that every translation unit instantiates
+# Eigen's templates alike (one definition).
+target_compile_definitions(rotor_core PUBLIC EIGEN_DONT_PARALLELIZE)
 target_link_libraries(rotor_core
   PUBLIC Eigen3::Eigen fmt::fmt
   PRIVATE Spectra::Spectra LAPACK::LAPACK OpenMP::OpenMP_CXX rotor_warnings)

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "damped_mode_detail.hpp"
+
 namespace rotor {
 namespace {
 
@@ -186,9 +188,17 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
   const FeAssembler assembler(rotor, options);
   diagram.points.resize(spin_speeds.size());
   const long count = static_cast<long>(spin_speeds.size());
+  // The first speed is solved alone; every other solve starts from the Krylov size it needed
+  // (KrylovSize), the same on any number of threads.
+  detail::KrylovSize krylov;
+  if (count > 0)
+    diagram.points[0] = detail::damped_modes(assembler, spin_speeds[0], modes, &krylov);
+  auto solve = [&assembler, &krylov, modes](double spin_speed) {
+    detail::KrylovSize start = krylov;
+    return detail::damped_modes(assembler, spin_speed, modes, &start);
+  };
 #pragma omp parallel for schedule(dynamic)
-  for (long k = 0; k < count; ++k)
-    diagram.points[k] = damped_modes(assembler, spin_speeds[k], modes);
+  for (long k = 1; k < count; ++k) diagram.points[k] = solve(spin_speeds[k]);
   // A degenerate pair (an isotropic rotor at rest) has arbitrary shapes; take those a hair to
   // the right (or left, at the last speed), where the pair has split into its forward and backward
   // modes, so that each can be followed by its shape.
@@ -208,8 +218,7 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
                              ? diagram.points[k + 1].spin_speed - point.spin_speed
                              : (k > 0 ? point.spin_speed - diagram.points[k - 1].spin_speed : 1.0);
     const double side = k + 1 < diagram.points.size() ? 1.0 : -1.0;
-    const DampedModes near =
-        damped_modes(assembler, point.spin_speed + side * kBesideDegenerate * width, modes);
+    const DampedModes near = solve(point.spin_speed + side * kBesideDegenerate * width);
     if (near.status != EigenStatus::kOk || near.modes.size() != point.modes.size()) continue;
     for (std::size_t j = 0; j < point.modes.size(); ++j) {
       point.modes[j].shape = near.modes[j].shape;
@@ -233,8 +242,7 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
           return;
         }
         ++step_solves;
-        DampedModes mid =
-            damped_modes(assembler, 0.5 * (previous.spin_speed + next.spin_speed), modes);
+        DampedModes mid = solve(0.5 * (previous.spin_speed + next.spin_speed));
         if (mid.status != EigenStatus::kOk) {
           ambiguous = true;
           follow_modes(previous.modes, next.modes);
@@ -278,7 +286,7 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
       const Known from = path[nearest];
       double target = spin_speed;
       for (int halving = 0;; ++halving) {
-        const DampedModes p = damped_modes(assembler, target, modes);
+        const DampedModes p = solve(target);
         ++solves;
         if (p.status != EigenStatus::kOk || p.modes.empty()) return DampedMode{};
         const Continuation next = continuation(from.mode, p.modes);
@@ -361,7 +369,7 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
     std::size_t keep = end - first;
     if (keep > 1) {
       const double speed = diagram.crossings[first].spin_speed;
-      const DampedModes there = damped_modes(assembler, speed, modes);
+      const DampedModes there = solve(speed);
       std::size_t crossing_there = 0;
       for (const DampedMode& m : there.modes)
         crossing_there += std::abs(m.whirl_frequency - speed) <= 1e-6 * speed ? 1 : 0;

@@ -31,6 +31,29 @@ DampedMode damped_mode(const FeAssembler& assembler,
 // (DampedModes).
 void sort_modes(std::vector<DampedMode>& modes);
 
+// How many eigenvalues a shift-invert solve asks for at first. A solve at one speed of a sweep
+// (Campbell) learns how many it needed to enclose its modes (the disk of eigen_analysis.hpp) and
+// starts the solves at the other speeds from that, instead of from 2 count + 8 and growing: the
+// retries were half the cost of every solve. The modes found do not depend on it beyond rounding
+// (they are the same lowest modes, each converged to the same tolerance); for the same bytes on
+// any number of threads the value passed to every speed must not depend on the order in which
+// speeds are solved.
+struct KrylovSize {
+  double eigenvalues = 0.0;  // 0: the default, 2 count + 8
+};
+
+// shift_invert_damped_modes() and damped_modes() (eigen_analysis.hpp) starting from
+// krylov->eigenvalues (when larger than the default), and setting it to the number that sufficed
+// (left unchanged where the solve failed or fell back to the dense one). krylov may be null.
+DampedModes shift_invert_damped_modes(const FeAssembler& assembler,
+                                      double spin_speed,
+                                      std::size_t count,
+                                      KrylovSize* krylov);
+DampedModes damped_modes(const FeAssembler& assembler,
+                         double spin_speed,
+                         std::size_t count,
+                         KrylovSize* krylov);
+
 // Imaginary parts below this times the modulus are a rounding-split double real eigenvalue, not a
 // mode of whirl (DampedModes).
 inline constexpr double kRealPairTolerance = 1e-8;

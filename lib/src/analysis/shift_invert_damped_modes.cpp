@@ -34,6 +34,10 @@ constexpr double kMaxKrylovFraction = 0.5;
 constexpr std::size_t kMaxDenseFallbackDofs = 800;
 // The found disk's radius must reach kGuard times the highest kept whirl frequency (header).
 constexpr double kGuard = 3.0;
+// Factor by which the eigenvalues asked for grow when the disk found is too small: each retry
+// costs about its (2 nev)^2 n, so growing by half rather than doubling wastes less on the solve
+// that overshoots.
+constexpr double kGrowth = 1.5;
 // Convergence tolerance of the Ritz values of T (relative, Spectra's `tol`): well below the 1e-9
 // at which the modes must agree with the dense oracle.
 constexpr double kArnoldiTolerance = 1e-13;
@@ -174,6 +178,13 @@ ArnoldiResult arnoldi(const FeAssembler& assembler,
 DampedModes shift_invert_damped_modes(const FeAssembler& assembler,
                                       double spin_speed,
                                       std::size_t count) {
+  return detail::shift_invert_damped_modes(assembler, spin_speed, count, nullptr);
+}
+
+DampedModes detail::shift_invert_damped_modes(const FeAssembler& assembler,
+                                              double spin_speed,
+                                              std::size_t count,
+                                              KrylovSize* krylov) {
   DampedModes result;
   result.spin_speed = spin_speed;
   const FeBandSystem s = assembler.band_system(spin_speed);
@@ -182,6 +193,7 @@ DampedModes shift_invert_damped_modes(const FeAssembler& assembler,
   // Eigenvalues asked for at first: both of each kept conjugate pair, and room for a few
   // overdamped real ones.
   double nev = 2.0 * static_cast<double>(count) + 8.0;
+  if (krylov != nullptr && krylov->eigenvalues > nev) nev = krylov->eigenvalues;
   if (count == 0) return result;
   RealBandMatrix d = s.damping;
   for (std::size_t k = 0; k < d.values.size(); ++k)
@@ -216,15 +228,16 @@ DampedModes shift_invert_damped_modes(const FeAssembler& assembler,
     }
     const ArnoldiResult a = arnoldi(assembler, s, op, sigma, static_cast<Eigen::Index>(nev), 0);
     if (!a.converged) {
-      nev *= 2.0;
+      nev = std::ceil(kGrowth * nev);
       continue;
     }
     const bool enough = a.modes.size() >= count;
     const double highest = enough ? a.modes[count - 1].whirl_frequency : 0.0;
     if (!enough || a.radius < kGuard * highest + std::abs(sigma)) {
-      nev *= 2.0;
+      nev = std::ceil(kGrowth * nev);
       continue;
     }
+    if (krylov != nullptr) krylov->eigenvalues = nev;
     result.modes = a.modes;
     break;
   }
@@ -233,7 +246,14 @@ DampedModes shift_invert_damped_modes(const FeAssembler& assembler,
 }
 
 DampedModes damped_modes(const FeAssembler& assembler, double spin_speed, std::size_t count) {
-  DampedModes modes = shift_invert_damped_modes(assembler, spin_speed, count);
+  return detail::damped_modes(assembler, spin_speed, count, nullptr);
+}
+
+DampedModes detail::damped_modes(const FeAssembler& assembler,
+                                 double spin_speed,
+                                 std::size_t count,
+                                 KrylovSize* krylov) {
+  DampedModes modes = detail::shift_invert_damped_modes(assembler, spin_speed, count, krylov);
   if (modes.status == EigenStatus::kUnverified && assembler.dof_count() <= kMaxDenseFallbackDofs)
     return dense_damped_modes(assembler, spin_speed, count);
   return modes;
