@@ -7,6 +7,8 @@
 #include <cmath>
 #include <map>
 
+#include "damped_mode_detail.hpp"
+
 namespace rotor {
 namespace {
 
@@ -59,6 +61,31 @@ double log_decrement_of(const Level1Point& p) { return p.mode.log_decrement; }
 
 bool usable(const Level1Point& p) { return p.status == EigenStatus::kOk && p.found; }
 
+// level1_point(), its eigen solve starting from and updating *krylov (KrylovSize).
+Level1Point solve_point(const Rotor& rotor,
+                        const FeOptions& options,
+                        const std::vector<AppliedCrossCoupling>& placement,
+                        double spin_speed,
+                        double applied_cross_coupling,
+                        detail::KrylovSize* krylov) {
+  const Rotor loaded =
+      with_applied_cross_coupling(rotor, scaled_placement(placement, applied_cross_coupling));
+  const FeAssembler assembler(loaded, options);
+  const DampedModes modes = detail::damped_modes(assembler, spin_speed, kModesSolved, krylov);
+  Level1Point point;
+  point.applied_cross_coupling = applied_cross_coupling;
+  point.status = modes.status;
+  for (std::size_t m = 0; m < modes.modes.size(); ++m) {
+    if (modes.modes[m].whirl > 0 && modes.modes[m].damping_ratio < kMaxFollowedDampingRatio) {
+      point.found = true;
+      point.mode_index = m;
+      point.mode = modes.modes[m];
+      break;
+    }
+  }
+  return point;
+}
+
 }  // namespace
 
 std::string_view to_string(Level1Verdict verdict) {
@@ -94,22 +121,7 @@ Level1Point level1_point(const Rotor& rotor,
                          const std::vector<AppliedCrossCoupling>& placement,
                          double spin_speed,
                          double applied_cross_coupling) {
-  const Rotor loaded =
-      with_applied_cross_coupling(rotor, scaled_placement(placement, applied_cross_coupling));
-  const FeAssembler assembler(loaded, options);
-  const DampedModes modes = damped_modes(assembler, spin_speed, kModesSolved);
-  Level1Point point;
-  point.applied_cross_coupling = applied_cross_coupling;
-  point.status = modes.status;
-  for (std::size_t m = 0; m < modes.modes.size(); ++m) {
-    if (modes.modes[m].whirl > 0 && modes.modes[m].damping_ratio < kMaxFollowedDampingRatio) {
-      point.found = true;
-      point.mode_index = m;
-      point.mode = modes.modes[m];
-      break;
-    }
-  }
-  return point;
+  return solve_point(rotor, options, placement, spin_speed, applied_cross_coupling, nullptr);
 }
 
 Level1Result level1_stability(const Rotor& rotor,
@@ -126,13 +138,22 @@ Level1Result level1_stability(const Rotor& rotor,
   result.placement = request.node
                          ? std::vector<AppliedCrossCoupling>{{*request.node, 1.0}}
                          : default_placement(rotor, request.stages, result.stage_cross_coupling);
+  // Every solve starts from the Krylov size that the first point (Q = 0) needed (KrylovSize:
+  // the retries were half the cost), the same on any number of threads.
+  detail::KrylovSize krylov;
   const auto solve = [&](double q) {
-    return level1_point(rotor, options, result.placement, request.spin_speed, q);
+    detail::KrylovSize start = krylov;
+    return solve_point(rotor, options, result.placement, request.spin_speed, q, &start);
   };
   const double top = kPassThresholdRatio * qa;
-  for (std::size_t k = 0; k < request.points; ++k)
-    result.curve.push_back(
-        solve(top * static_cast<double>(k) / static_cast<double>(request.points - 1)));
+  result.curve.resize(request.points);
+  result.curve[0] = solve_point(rotor, options, result.placement, request.spin_speed, 0.0, &krylov);
+  const long points = static_cast<long>(request.points);
+  // The points of the curve are independent solves.
+#pragma omp parallel for schedule(dynamic)
+  for (long k = 1; k < points; ++k)
+    result.curve[static_cast<std::size_t>(k)] =
+        solve(top * static_cast<double>(k) / static_cast<double>(points - 1));
   result.at_anticipated = solve(qa);
 
   const bool all_usable = usable(result.at_anticipated) &&
