@@ -230,6 +230,15 @@ CampbellDiagram campbell_diagram(const Rotor& rotor,
   // pairing is not clear (a coarse grid), so that a mode keeps its number whatever the grid.
   // At most kMaxSolvesPerStep extra solves for one step of the grid.
   constexpr int kMaxSolvesPerStep = 64;
+  // Known source of the warning (issue 14, tests/consistency/anisotropic-tabulated.toml with a
+  // [campbell] of 6 modes from 500 to 12000 rpm): near 329 rad/s an overdamped real pair of the
+  // cross-coupled bearings turns into a complex pair (an exceptional point: its whirl frequency
+  // grows as the square root of the distance in speed, 35 -> 150 rad/s within 0.13 rad/s, log
+  // decrement 300 to 10 000). That mode enters the kept set at the bottom and pushes the highest
+  // out; no subdivision makes its frequency change small, so every step through it stays "not
+  // clear". The whirl modes themselves pair clearly: this is a defect of the following (a mode
+  // born at an exceptional point should be taken as a new entrant), not a real ambiguity. Not yet
+  // fixed.
   bool ambiguous = false;
   int step_solves = 0;
   std::function<void(const DampedModes&, DampedModes&, int)> follow =
