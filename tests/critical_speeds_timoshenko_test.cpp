@@ -173,7 +173,7 @@ std::vector<double> fe_forward(
   EXPECT_EQ(fe.status, EigenStatus::kOk);
   std::vector<double> forward;
   for (const FeCriticalSpeed& s : fe.speeds)
-    if (s.whirl > 0 && s.spin_speed < omega_max) forward.push_back(s.spin_speed);
+    if (s.whirl == Whirl::kForward && s.spin_speed < omega_max) forward.push_back(s.spin_speed);
   return forward;
 }
 
