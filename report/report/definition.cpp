@@ -196,29 +196,40 @@ std::vector<MarkerSpec> read_markers(TableReader& r) {
   return markers;
 }
 
+// The kind names, in FigureBody's order.
+template <std::size_t I = 0>
+void add_kind_names(std::vector<std::string>& names) {
+  if constexpr (I < std::variant_size_v<FigureBody>) {
+    names.emplace_back(std::variant_alternative_t<I, FigureBody>::kKind);
+    add_kind_names<I + 1>(names);
+  }
+}
+
+// The figure body of kind `kind` (default values), or nothing for an unknown kind.
+template <std::size_t I = 0>
+std::optional<FigureBody> body_of_kind(std::string_view kind) {
+  if constexpr (I == std::variant_size_v<FigureBody>) {
+    return std::nullopt;
+  } else {
+    if (std::variant_alternative_t<I, FigureBody>::kKind == kind)
+      return FigureBody{std::in_place_index<I>};
+    return body_of_kind<I + 1>(kind);
+  }
+}
+
 // The figure kind, read before the figure's other keys (the kind decides which are allowed).
-FigureKind figure_kind(const toml::table& table,
+FigureBody figure_body(const toml::table& table,
                        const std::string& file,
                        const std::string& where) {
-  static const std::vector<std::pair<std::string, FigureKind>> kKinds = {
-      {"schematic", FigureKind::kSchematic},
-      {"response", FigureKind::kResponse},
-      {"orbits", FigureKind::kOrbits},
-      {"mode_shapes", FigureKind::kModeShapes},
-      {"critical_speed_map", FigureKind::kCriticalSpeedMap},
-      {"parameter", FigureKind::kParameter},
-      {"bearing_coefficients", FigureKind::kBearingCoefficients},
-      {"campbell", FigureKind::kCampbell}};
   std::vector<std::string> names;
-  for (const auto& entry : kKinds) names.push_back(entry.first);
+  add_kind_names(names);
   const toml::node* node = table.get("kind");
   if (!node || !node->is_string())
     report_input_error(
         node ? location_of(file, *node) : location_of(file, table),
         fmt::format("{}.kind: is required, one of: {}", where, fmt::join(names, ", ")));
   const std::string kind = **node->as_string();
-  for (const auto& [name, k] : kKinds)
-    if (name == kind) return k;
+  if (std::optional<FigureBody> body = body_of_kind(kind)) return *std::move(body);
   const std::string suggestion = closest_match(kind, names);
   report_input_error(
       location_of(file, *node),
@@ -230,34 +241,27 @@ FigureKind figure_kind(const toml::table& table,
 const Keys kFigureCommon = {"kind", "number",     "id",      "caption",
                             "note", "assumption", "pending", "height"};
 
-Keys figure_keys(FigureKind kind) {
+// The keys each kind allows beside kFigureCommon.
+Keys kind_keys(const SchematicFigure&) { return kVariantKeys; }
+Keys kind_keys(const CampbellFigure&) { return kVariantKeys; }
+Keys kind_keys(const ResponseFigure&) {
+  return {"curve",   "phase",   "log_y",   "x_range", "y_range",
+          "x_label", "y_label", "y_scale", "marker",  "points"};
+}
+Keys kind_keys(const OrbitsFigure&) { return with_variant({"speed", "nodes"}); }
+Keys kind_keys(const ModeShapesFigure&) { return {"shape", "columns"}; }
+Keys kind_keys(const CriticalSpeedMapFigure&) {
+  return with_variant({"stiffness", "modes", "points", "x_label", "y_label"});
+}
+Keys kind_keys(const ParameterFigure&) {
+  return {"series", "points", "x_label", "y_label", "log_x", "log_y", "x_range", "y_range"};
+}
+Keys kind_keys(const BearingCoefficientsFigure&) { return with_variant({"bearing", "speeds"}); }
+
+Keys figure_keys(const FigureBody& body) {
   Keys keys = kFigureCommon;
-  const auto add = [&](const Keys& more) { keys.insert(keys.end(), more.begin(), more.end()); };
-  switch (kind) {
-    case FigureKind::kSchematic:
-    case FigureKind::kCampbell:
-      add(kVariantKeys);
-      break;
-    case FigureKind::kResponse:
-      add({"curve", "phase", "log_y", "x_range", "y_range", "x_label", "y_label", "y_scale",
-           "marker", "points"});
-      break;
-    case FigureKind::kOrbits:
-      add(with_variant({"speed", "nodes"}));
-      break;
-    case FigureKind::kModeShapes:
-      add({"shape", "columns"});
-      break;
-    case FigureKind::kCriticalSpeedMap:
-      add(with_variant({"stiffness", "modes", "points", "x_label", "y_label"}));
-      break;
-    case FigureKind::kParameter:
-      add({"series", "points", "x_label", "y_label", "log_x", "log_y", "x_range", "y_range"});
-      break;
-    case FigureKind::kBearingCoefficients:
-      add(with_variant({"bearing", "speeds"}));
-      break;
-  }
+  const Keys more = std::visit([](const auto& b) { return kind_keys(b); }, body);
+  keys.insert(keys.end(), more.begin(), more.end());
   return keys;
 }
 
@@ -279,13 +283,158 @@ void check_id(TableReader& r, const std::string& id) {
   if (!ok) r.fail("id", "must be 1 to 64 letters, digits, '-' or '_' (it names anchors and files)");
 }
 
+// Each kind's own keys, read into its body from `r` (the figure's table at `where`).
+void read_body(SchematicFigure& f, TableReader& r, const std::string&) {
+  f.source = *read_case_ref(r);
+}
+
+void read_body(CampbellFigure& f, TableReader& r, const std::string&) {
+  f.source = *read_case_ref(r);
+}
+
+void read_body(ResponseFigure& f, TableReader& r, const std::string& where) {
+  const std::string& file = r.file();
+  f.x_label = optional_text(r, "x_label");
+  f.y_label = optional_text(r, "y_label");
+  f.phase = r.optional_bool("phase").value_or(false);
+  f.log_y = r.optional_bool("log_y").value_or(true);
+  f.x_range = read_domain(r, "x_range");
+  f.y_range = read_domain(r, "y_range");
+  f.y_scale = r.optional_number("y_scale").value_or(1.0);
+  r.require_positive("y_scale", f.y_scale);
+  f.markers = read_markers(r);
+  f.points = read_points(r);
+  for (const toml::table* t : table_array(r, "curve")) {
+    TableReader c(*t, where + ".curve", file,
+                  std::span<const std::string_view>(
+                      with_variant({"node", "quantity", "label", "colour", "dashed"})));
+    CurveSpec curve;
+    curve.source = *read_case_ref(c);
+    curve.node = node_number(c, "node");
+    curve.node_key = key_location(c, "node");
+    const std::string q = c.optional_string("quantity").value_or("major");
+    if (q == "major")
+      curve.quantity = figures::ResponseQuantity::kMajor;
+    else if (q == "minor")
+      curve.quantity = figures::ResponseQuantity::kMinor;
+    else if (q == "x")
+      curve.quantity = figures::ResponseQuantity::kX;
+    else if (q == "y")
+      curve.quantity = figures::ResponseQuantity::kY;
+    else
+      c.fail("quantity", fmt::format("must be major, minor, x or y, got \"{}\"", q));
+    curve.label = optional_text(c, "label");
+    curve.colour = small_integer(c, "colour", 0, 7, -1);
+    curve.dashed = c.optional_bool("dashed").value_or(false);
+    f.curves.push_back(std::move(curve));
+  }
+  if (f.curves.empty()) r.fail_table("a response figure needs at least one [[...curve]]");
+}
+
+void read_body(OrbitsFigure& f, TableReader& r, const std::string& where) {
+  f.source = *read_case_ref(r);
+  f.speed_rpm = r.number("speed");
+  r.require_positive("speed", f.speed_rpm);
+  if (const auto nodes = r.optional_numbers("nodes"))
+    for (std::size_t i = 0; i < nodes->size(); ++i) {
+      const double n = (*nodes)[i];
+      if (n < 1 || n != std::floor(n)) r.fail("nodes", "must be node numbers >= 1");
+      f.nodes.push_back(static_cast<std::size_t>(n) - 1);
+      f.node_keys.push_back({fmt::format("{}.nodes[{}]", where, i + 1),
+                             location_of(r.file(), *r.node("nodes")->as_array()->get(i))});
+    }
+}
+
+void read_body(ModeShapesFigure& f, TableReader& r, const std::string& where) {
+  f.columns = small_integer(r, "columns", 1, 4, 1);
+  for (const toml::table* t : table_array(r, "shape")) {
+    TableReader s(*t, where + ".shape", r.file(),
+                  std::span<const std::string_view>(with_variant({"mode", "speed", "title"})));
+    ShapeSpec shape;
+    shape.source = *read_case_ref(s);
+    shape.mode = small_integer(s, "mode", 1, 100, 0);
+    if (shape.mode > 0 && s.has("speed"))
+      s.fail("speed", "give mode = n (a critical speed's shape) or speed = rpm, not both");
+    if (shape.mode == 0) {
+      shape.speed_rpm = s.optional_number("speed").value_or(0.0);
+      if (shape.speed_rpm <= 0.0)
+        s.fail_table("give mode = n (a critical speed's shape) or speed = rpm");
+    }
+    shape.title = optional_text(s, "title");
+    f.shapes.push_back(std::move(shape));
+  }
+  if (f.shapes.empty()) r.fail_table("a mode_shapes figure needs at least one [[...shape]]");
+}
+
+void read_body(CriticalSpeedMapFigure& f, TableReader& r, const std::string& where) {
+  f.x_label = optional_text(r, "x_label");
+  f.y_label = optional_text(r, "y_label");
+  f.source = *read_case_ref(r);
+  const toml::node* k = r.node("stiffness");
+  if (!k) r.fail("stiffness", "is required: {from, to, points} support stiffness, log-spaced");
+  f.stiffness = read_range(*k, r.file(), where + ".stiffness", true);
+  if (f.stiffness.from_rpm <= 0.0) r.fail("stiffness", "from must be > 0");
+  f.modes = small_integer(r, "modes", 1, 12, 3);
+  f.points = read_points(r);
+}
+
+void read_body(ParameterFigure& f, TableReader& r, const std::string& where) {
+  const std::string& file = r.file();
+  f.x_label = optional_text(r, "x_label");
+  f.y_label = optional_text(r, "y_label");
+  f.points = read_points(r);
+  f.log_x = r.optional_bool("log_x").value_or(false);
+  f.log_y = r.optional_bool("log_y").value_or(false);
+  f.x_range = read_domain(r, "x_range");
+  f.y_range = read_domain(r, "y_range");
+  for (const toml::table* t : table_array(r, "series")) {
+    TableReader s(*t, where + ".series", file,
+                  std::span<const std::string_view>(
+                      Keys{"label", "cases", "x", "mode", "colour", "point_mass_disks"}));
+    ParameterSeries series;
+    series.label = optional_text(s, "label");
+    series.mode = small_integer(s, "mode", 1, 100, 1);
+    series.colour = small_integer(s, "colour", 0, 7, -1);
+    const bool point_mass = s.optional_bool("point_mass_disks").value_or(false);
+    const KeyLocation point_mass_key = key_location(s, "point_mass_disks");
+    const toml::node* cases = s.node("cases");
+    const toml::array* array = cases ? cases->as_array() : nullptr;
+    if (!array || array->empty()) s.fail("cases", "is required: an array of case names");
+    for (const toml::node& n : *array) {
+      if (!n.is_string())
+        report_input_error(location_of(file, n),
+                           fmt::format("{}.cases: must be case names (strings)", s.where()));
+      CaseRef ref;
+      ref.name = **n.as_string();
+      ref.where = location_of(file, n);
+      check_case_name(ref.name, ref.where, s.where() + ".cases");
+      ref.variant.point_mass_disks = point_mass;
+      if (s.has("point_mass_disks")) ref.variant_keys.emplace("point_mass_disks", point_mass_key);
+      series.cases.push_back(std::move(ref));
+    }
+    series.x = s.optional_numbers("x").value_or(std::vector<double>{});
+    if (series.x.size() != series.cases.size()) s.fail("x", "must have one value per case");
+    f.series.push_back(std::move(series));
+  }
+  if (f.series.empty()) r.fail_table("a parameter figure needs at least one [[...series]]");
+}
+
+void read_body(BearingCoefficientsFigure& f, TableReader& r, const std::string& where) {
+  f.source = *read_case_ref(r);
+  f.bearing = static_cast<std::size_t>(small_integer(r, "bearing", 1, 1000, 1) - 1);
+  f.bearing_key = key_location(r, "bearing");
+  const toml::node* speeds = r.node("speeds");
+  if (!speeds) r.fail("speeds", "is required: {from, to, points} in rpm");
+  f.speeds = read_range(*speeds, r.file(), where + ".speeds", false);
+}
+
 FigureSpec read_figure(const toml::table& table,
                        const std::string& file,
                        const std::string& where,
                        std::size_t index) {
   FigureSpec f;
-  f.kind = figure_kind(table, file, where);
-  const Keys keys = figure_keys(f.kind);
+  f.body = figure_body(table, file, where);
+  const Keys keys = figure_keys(f.body);
   TableReader r(table, where, file, std::span<const std::string_view>(keys));
   f.where = r.location();
   f.number = optional_text(r, "number");
@@ -296,143 +445,7 @@ FigureSpec read_figure(const toml::table& table,
   f.assumption = optional_text(r, "assumption");
   f.pending = optional_text(r, "pending");
   f.height_px = small_integer(r, "height", 200, 2400, 560);
-  f.x_label = optional_text(r, "x_label");
-  f.y_label = optional_text(r, "y_label");
-  switch (f.kind) {
-    case FigureKind::kSchematic:
-    case FigureKind::kCampbell:
-      f.source = read_case_ref(r);
-      break;
-    case FigureKind::kResponse: {
-      f.phase = r.optional_bool("phase").value_or(false);
-      f.log_y = r.optional_bool("log_y").value_or(true);
-      f.x_range = read_domain(r, "x_range");
-      f.y_range = read_domain(r, "y_range");
-      f.y_scale = r.optional_number("y_scale").value_or(1.0);
-      r.require_positive("y_scale", f.y_scale);
-      f.markers = read_markers(r);
-      f.points = read_points(r);
-      for (const toml::table* t : table_array(r, "curve")) {
-        TableReader c(*t, where + ".curve", file,
-                      std::span<const std::string_view>(
-                          with_variant({"node", "quantity", "label", "colour", "dashed"})));
-        CurveSpec curve;
-        curve.source = *read_case_ref(c);
-        curve.node = node_number(c, "node");
-        curve.node_key = key_location(c, "node");
-        const std::string q = c.optional_string("quantity").value_or("major");
-        if (q == "major")
-          curve.quantity = figures::ResponseQuantity::kMajor;
-        else if (q == "minor")
-          curve.quantity = figures::ResponseQuantity::kMinor;
-        else if (q == "x")
-          curve.quantity = figures::ResponseQuantity::kX;
-        else if (q == "y")
-          curve.quantity = figures::ResponseQuantity::kY;
-        else
-          c.fail("quantity", fmt::format("must be major, minor, x or y, got \"{}\"", q));
-        curve.label = optional_text(c, "label");
-        curve.colour = small_integer(c, "colour", 0, 7, -1);
-        curve.dashed = c.optional_bool("dashed").value_or(false);
-        f.curves.push_back(std::move(curve));
-      }
-      if (f.curves.empty()) r.fail_table("a response figure needs at least one [[...curve]]");
-      break;
-    }
-    case FigureKind::kOrbits: {
-      f.source = read_case_ref(r);
-      f.speed_rpm = r.number("speed");
-      r.require_positive("speed", f.speed_rpm);
-      if (const auto nodes = r.optional_numbers("nodes"))
-        for (std::size_t i = 0; i < nodes->size(); ++i) {
-          const double n = (*nodes)[i];
-          if (n < 1 || n != std::floor(n)) r.fail("nodes", "must be node numbers >= 1");
-          f.nodes.push_back(static_cast<std::size_t>(n) - 1);
-          f.node_keys.push_back({fmt::format("{}.nodes[{}]", where, i + 1),
-                                 location_of(file, *r.node("nodes")->as_array()->get(i))});
-        }
-      break;
-    }
-    case FigureKind::kModeShapes: {
-      f.columns = small_integer(r, "columns", 1, 4, 1);
-      for (const toml::table* t : table_array(r, "shape")) {
-        TableReader s(*t, where + ".shape", file,
-                      std::span<const std::string_view>(with_variant({"mode", "speed", "title"})));
-        ShapeSpec shape;
-        shape.source = *read_case_ref(s);
-        shape.mode = small_integer(s, "mode", 1, 100, 0);
-        if (shape.mode > 0 && s.has("speed"))
-          s.fail("speed", "give mode = n (a critical speed's shape) or speed = rpm, not both");
-        if (shape.mode == 0) {
-          shape.speed_rpm = s.optional_number("speed").value_or(0.0);
-          if (shape.speed_rpm <= 0.0)
-            s.fail_table("give mode = n (a critical speed's shape) or speed = rpm");
-        }
-        shape.title = optional_text(s, "title");
-        f.shapes.push_back(std::move(shape));
-      }
-      if (f.shapes.empty()) r.fail_table("a mode_shapes figure needs at least one [[...shape]]");
-      break;
-    }
-    case FigureKind::kCriticalSpeedMap: {
-      f.source = read_case_ref(r);
-      const toml::node* k = r.node("stiffness");
-      if (!k) r.fail("stiffness", "is required: {from, to, points} support stiffness, log-spaced");
-      f.stiffness = read_range(*k, file, where + ".stiffness", true);
-      if (f.stiffness->from_rpm <= 0.0) r.fail("stiffness", "from must be > 0");
-      f.modes = small_integer(r, "modes", 1, 12, 3);
-      f.points = read_points(r);
-      break;
-    }
-    case FigureKind::kParameter: {
-      f.points = read_points(r);
-      f.log_x = r.optional_bool("log_x").value_or(false);
-      f.log_y = r.optional_bool("log_y").value_or(false);
-      f.x_range = read_domain(r, "x_range");
-      f.y_range = read_domain(r, "y_range");
-      for (const toml::table* t : table_array(r, "series")) {
-        TableReader s(*t, where + ".series", file,
-                      std::span<const std::string_view>(
-                          Keys{"label", "cases", "x", "mode", "colour", "point_mass_disks"}));
-        ParameterSeries series;
-        series.label = optional_text(s, "label");
-        series.mode = small_integer(s, "mode", 1, 100, 1);
-        series.colour = small_integer(s, "colour", 0, 7, -1);
-        const bool point_mass = s.optional_bool("point_mass_disks").value_or(false);
-        const KeyLocation point_mass_key = key_location(s, "point_mass_disks");
-        const toml::node* cases = s.node("cases");
-        const toml::array* array = cases ? cases->as_array() : nullptr;
-        if (!array || array->empty()) s.fail("cases", "is required: an array of case names");
-        for (const toml::node& n : *array) {
-          if (!n.is_string())
-            report_input_error(location_of(file, n),
-                               fmt::format("{}.cases: must be case names (strings)", s.where()));
-          CaseRef ref;
-          ref.name = **n.as_string();
-          ref.where = location_of(file, n);
-          check_case_name(ref.name, ref.where, s.where() + ".cases");
-          ref.variant.point_mass_disks = point_mass;
-          if (s.has("point_mass_disks"))
-            ref.variant_keys.emplace("point_mass_disks", point_mass_key);
-          series.cases.push_back(std::move(ref));
-        }
-        series.x = s.optional_numbers("x").value_or(std::vector<double>{});
-        if (series.x.size() != series.cases.size()) s.fail("x", "must have one value per case");
-        f.series.push_back(std::move(series));
-      }
-      if (f.series.empty()) r.fail_table("a parameter figure needs at least one [[...series]]");
-      break;
-    }
-    case FigureKind::kBearingCoefficients: {
-      f.source = read_case_ref(r);
-      f.bearing = static_cast<std::size_t>(small_integer(r, "bearing", 1, 1000, 1) - 1);
-      f.bearing_key = key_location(r, "bearing");
-      const toml::node* speeds = r.node("speeds");
-      if (!speeds) r.fail("speeds", "is required: {from, to, points} in rpm");
-      f.speeds = read_range(*speeds, file, where + ".speeds", false);
-      break;
-    }
-  }
+  std::visit([&](auto& body) { read_body(body, r, where); }, f.body);
   return f;
 }
 
@@ -684,54 +697,54 @@ const Case& shaft_case(Evaluator& ev, const CaseRef& ref, std::string_view kind)
   return c;
 }
 
-void check_figure(const FigureSpec& f, Evaluator& ev) {
-  switch (f.kind) {
-    case FigureKind::kSchematic:
-      shaft_case(ev, *f.source, "schematic");
-      break;
-    case FigureKind::kCampbell:
-      shaft_case(ev, *f.source, "campbell");
-      break;
-    case FigureKind::kResponse:
-      for (const CurveSpec& curve : f.curves) {
-        const Case& c = referenced_case(ev, curve.source);
-        check_node_reference(c, curve.node, curve.node_key);
-        if (c.sweep_rpm.empty())
-          report_input_error(
-              curve.source.where,
-              fmt::format("case '{}' has no [sweep]; give the curve a sweep", c.name));
-      }
-      break;
-    case FigureKind::kOrbits: {
-      const Case& c = shaft_case(ev, *f.source, "orbits");
-      for (std::size_t i = 0; i < f.nodes.size(); ++i)
-        check_node_reference(c, f.nodes[i], f.node_keys[i]);
-      break;
-    }
-    case FigureKind::kModeShapes: {
-      const Case& first = shaft_case(ev, f.shapes.front().source, "mode_shapes");
-      for (const ShapeSpec& shape : f.shapes) {
-        const Case& c = shaft_case(ev, shape.source, "mode_shapes");
-        if (c.rotor.node_positions() != first.rotor.node_positions())
-          report_input_error(shape.source.where,
-                             "the shapes of one figure must be of rotors with the same geometry "
-                             "(they share one outline); make a figure per rotor");
-      }
-      break;
-    }
-    case FigureKind::kCriticalSpeedMap:
-      shaft_case(ev, *f.source, "critical_speed_map");
-      break;
-    case FigureKind::kParameter:
-      for (const ParameterSeries& series : f.series)
-        for (const CaseRef& ref : series.cases) check_has_shaft(ev, ref);
-      break;
-    case FigureKind::kBearingCoefficients: {
-      check_bearing_reference(shaft_case(ev, *f.source, "bearing_coefficients"), f.bearing,
-                              f.bearing_key);
-      break;
-    }
+// Each kind's checks of the cases it names.
+void check_body(const SchematicFigure& f, Evaluator& ev) { shaft_case(ev, f.source, "schematic"); }
+
+void check_body(const CampbellFigure& f, Evaluator& ev) { shaft_case(ev, f.source, "campbell"); }
+
+void check_body(const ResponseFigure& f, Evaluator& ev) {
+  for (const CurveSpec& curve : f.curves) {
+    const Case& c = referenced_case(ev, curve.source);
+    check_node_reference(c, curve.node, curve.node_key);
+    if (c.sweep_rpm.empty())
+      report_input_error(curve.source.where,
+                         fmt::format("case '{}' has no [sweep]; give the curve a sweep", c.name));
   }
+}
+
+void check_body(const OrbitsFigure& f, Evaluator& ev) {
+  const Case& c = shaft_case(ev, f.source, "orbits");
+  for (std::size_t i = 0; i < f.nodes.size(); ++i)
+    check_node_reference(c, f.nodes[i], f.node_keys[i]);
+}
+
+void check_body(const ModeShapesFigure& f, Evaluator& ev) {
+  const Case& first = shaft_case(ev, f.shapes.front().source, "mode_shapes");
+  for (const ShapeSpec& shape : f.shapes) {
+    const Case& c = shaft_case(ev, shape.source, "mode_shapes");
+    if (c.rotor.node_positions() != first.rotor.node_positions())
+      report_input_error(shape.source.where,
+                         "the shapes of one figure must be of rotors with the same geometry "
+                         "(they share one outline); make a figure per rotor");
+  }
+}
+
+void check_body(const CriticalSpeedMapFigure& f, Evaluator& ev) {
+  shaft_case(ev, f.source, "critical_speed_map");
+}
+
+void check_body(const ParameterFigure& f, Evaluator& ev) {
+  for (const ParameterSeries& series : f.series)
+    for (const CaseRef& ref : series.cases) check_has_shaft(ev, ref);
+}
+
+void check_body(const BearingCoefficientsFigure& f, Evaluator& ev) {
+  check_bearing_reference(shaft_case(ev, f.source, "bearing_coefficients"), f.bearing,
+                          f.bearing_key);
+}
+
+void check_figure(const FigureSpec& f, Evaluator& ev) {
+  std::visit([&](const auto& body) { check_body(body, ev); }, f.body);
 }
 
 void check_table(const TableSpec& t, Evaluator& ev) {

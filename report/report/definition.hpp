@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -77,50 +78,97 @@ struct ParameterSeries {
   int colour = -1;
 };
 
-enum class FigureKind {
-  kSchematic,
-  kResponse,
-  kOrbits,
-  kModeShapes,
-  kCriticalSpeedMap,
-  kParameter,
-  kBearingCoefficients,
-  kCampbell,
+// One figure kind per type: each holds what its kind reads from the definition, and has its own
+// reading (definition.cpp), checking against the cases (check_case_references) and building
+// (definition_report.cpp). `kKind` is the value of the figure's `kind` key.
+
+// The rotor drawn to scale.
+struct SchematicFigure {
+  static constexpr std::string_view kKind = "schematic";
+  CaseRef source;
 };
 
-struct FigureSpec {
-  FigureKind kind = FigureKind::kResponse;
-  std::string id, number, caption, note, assumption, pending;
-  SourceLocation where;
-  int height_px = 560;
-  // schematic, orbits, critical_speed_map, bearing_coefficients, campbell
-  std::optional<CaseRef> source;
-  // response
+// Response curves against spin speed.
+struct ResponseFigure {
+  static constexpr std::string_view kKind = "response";
   std::vector<CurveSpec> curves;
   bool phase = false;
   bool log_y = true;
-  bool log_x = false;
   std::optional<plot::Domain> x_range, y_range;
   std::string x_label, y_label;
   double y_scale = 1.0;  // multiplies amplitudes in the case's length unit
   std::vector<MarkerSpec> markers;
   std::vector<PointSet> points;
-  // orbits
+};
+
+// Whirl orbits at one spin speed.
+struct OrbitsFigure {
+  static constexpr std::string_view kKind = "orbits";
+  CaseRef source;
   double speed_rpm = 0.0;
   std::vector<std::size_t> nodes;      // 0-based; empty = all
   std::vector<KeyLocation> node_keys;  // one per entry of nodes ("nodes[2]")
-  // mode_shapes
+};
+
+// Panels of mode shapes and deflected shapes of rotors of one geometry.
+struct ModeShapesFigure {
+  static constexpr std::string_view kKind = "mode_shapes";
   std::vector<ShapeSpec> shapes;
   int columns = 1;
-  // critical_speed_map
-  std::optional<SweepSpec> stiffness;  // support stiffness range [case units], log-spaced
+};
+
+// Critical speeds against an isotropic support stiffness, with their asymptotes.
+struct CriticalSpeedMapFigure {
+  static constexpr std::string_view kKind = "critical_speed_map";
+  CaseRef source;
+  SweepSpec stiffness;  // support stiffness range [case units], log-spaced
   int modes = 3;
-  // parameter
+  std::vector<PointSet> points;
+  std::string x_label, y_label;
+};
+
+// A critical speed of several cases against a parameter of the author's.
+struct ParameterFigure {
+  static constexpr std::string_view kKind = "parameter";
   std::vector<ParameterSeries> series;
-  // bearing_coefficients
+  std::vector<PointSet> points;
+  bool log_x = false;
+  bool log_y = false;
+  std::optional<plot::Domain> x_range, y_range;
+  std::string x_label, y_label;
+};
+
+// One bearing's eight coefficients against spin speed.
+struct BearingCoefficientsFigure {
+  static constexpr std::string_view kKind = "bearing_coefficients";
+  CaseRef source;
   std::size_t bearing = 0;  // 0-based
   KeyLocation bearing_key;
-  std::optional<SweepSpec> speeds;
+  SweepSpec speeds;
+};
+
+// The case's Campbell diagram.
+struct CampbellFigure {
+  static constexpr std::string_view kKind = "campbell";
+  CaseRef source;
+};
+
+// The kinds in the order the `kind` key's messages list them.
+using FigureBody = std::variant<SchematicFigure,
+                                ResponseFigure,
+                                OrbitsFigure,
+                                ModeShapesFigure,
+                                CriticalSpeedMapFigure,
+                                ParameterFigure,
+                                BearingCoefficientsFigure,
+                                CampbellFigure>;
+
+// What every figure has, and its kind's own part.
+struct FigureSpec {
+  std::string id, number, caption, note, assumption, pending;
+  SourceLocation where;
+  int height_px = 560;
+  FigureBody body;
 };
 
 // A computed table cell.

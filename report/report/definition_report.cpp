@@ -55,14 +55,15 @@ struct Built {
   std::string caption_suffix;  // e.g. the schematic's exaggeration
 };
 
-Built schematic_figure(const FigureSpec& f, Evaluator& ev, const figures::FigureSize& size) {
-  const Case& c = ev.variant_case(f.source->name, f.source->variant, f.source->where);
+// Each kind's own building, from the results `ev` holds.
+Built build_body(const SchematicFigure& f, Evaluator& ev, const figures::FigureSize& size) {
+  const Case& c = ev.variant_case(f.source.name, f.source.variant, f.source.where);
   plot::RotorSchematic s = figures::rotor_schematic(c);
   const double factor = plot::schematic_exaggeration(s, size.width_pt(), size.height_pt());
   return {s, " " + figures::scale_statement(factor)};
 }
 
-plot::Figure response_figure(const FigureSpec& f, Evaluator& ev) {
+Built build_body(const ResponseFigure& f, Evaluator& ev, const figures::FigureSize&) {
   std::vector<figures::ResponseCurve> curves;
   std::string unit;
   for (const CurveSpec& spec : f.curves) {
@@ -99,22 +100,22 @@ plot::Figure response_figure(const FigureSpec& f, Evaluator& ev) {
   for (const MarkerSpec& m : f.markers)
     options.markers.push_back({m.speed_rpm, figures::markup(m.label)});
   for (const PointSet& p : f.points) options.extra_series.push_back(point_series(p));
-  return figures::response_chart(curves, options);
+  return {figures::response_chart(curves, options), ""};
 }
 
-plot::Figure orbit_figure(const FigureSpec& f, Evaluator& ev) {
-  const Case& c = ev.variant_case(f.source->name, f.source->variant, f.source->where);
+Built build_body(const OrbitsFigure& f, Evaluator& ev, const figures::FigureSize&) {
+  const Case& c = ev.variant_case(f.source.name, f.source.variant, f.source.where);
   for (std::size_t i = 0; i < f.nodes.size(); ++i)
     check_node_reference(c, f.nodes[i], f.node_keys[i]);
   std::vector<std::size_t> nodes = f.nodes;
   if (nodes.empty())
     for (std::size_t n = 0; n < c.rotor.node_count(); ++n) nodes.push_back(n);
   const NodeDisplacements& d =
-      ev.displacements(f.source->name, f.source->variant, f.speed_rpm, f.source->where);
-  return figures::orbit_grid(c, d, nodes);
+      ev.displacements(f.source.name, f.source.variant, f.speed_rpm, f.source.where);
+  return {figures::orbit_grid(c, d, nodes), ""};
 }
 
-plot::Figure shape_figure(const FigureSpec& f, Evaluator& ev) {
+Built build_body(const ModeShapesFigure& f, Evaluator& ev, const figures::FigureSize&) {
   std::vector<figures::ShapePanelData> panels;
   const Case& first = ev.variant_case(f.shapes[0].source.name, f.shapes[0].source.variant,
                                       f.shapes[0].source.where);
@@ -151,16 +152,16 @@ plot::Figure shape_figure(const FigureSpec& f, Evaluator& ev) {
     panel.curves.push_back(std::move(curve));
     panels.push_back(std::move(panel));
   }
-  return figures::shape_panels(first, panels, f.columns);
+  return {figures::shape_panels(first, panels, f.columns), ""};
 }
 
-plot::Figure map_figure(const FigureSpec& f, Evaluator& ev) {
-  const Case& c = ev.variant_case(f.source->name, f.source->variant, f.source->where);
+Built build_body(const CriticalSpeedMapFigure& f, Evaluator& ev, const figures::FigureSize&) {
+  const Case& c = ev.variant_case(f.source.name, f.source.variant, f.source.where);
   CriticalSpeedMapRequest request;
-  for (double k : f.stiffness->speeds_rpm()) request.stiffness.push_back(k * c.units.stiffness());
+  for (double k : f.stiffness.speeds_rpm()) request.stiffness.push_back(k * c.units.stiffness());
   request.modes = f.modes;
   const CriticalSpeedMap& map =
-      ev.critical_speed_map(f.source->name, f.source->variant, request, f.source->where);
+      ev.critical_speed_map(f.source.name, f.source.variant, request, f.source.where);
   plot::XYChart chart;
   chart.x = {f.x_label.empty()
                  ? fmt::format("Support stiffness K ({})", figures::stiffness_unit(c.units))
@@ -181,7 +182,7 @@ plot::Figure map_figure(const FigureSpec& f, Evaluator& ev) {
     chart.series.push_back(std::move(s));
   }
   // Asymptotes: rigid supports (K -> infinity) and the free rotor (K -> 0), dotted grey.
-  const double k_lo = f.stiffness->from_rpm, k_hi = f.stiffness->to_rpm;
+  const double k_lo = f.stiffness.from_rpm, k_hi = f.stiffness.to_rpm;
   const auto asymptote = [&](const std::vector<double>& speeds, const char* label) {
     for (std::size_t m = 0; m < speeds.size() && m < static_cast<std::size_t>(f.modes); ++m) {
       plot::Series s;
@@ -197,10 +198,10 @@ plot::Figure map_figure(const FigureSpec& f, Evaluator& ev) {
   asymptote(map.rigid_bearing_speeds, "rigid supports / free-free (asymptotes)");
   asymptote(map.free_free_speeds, "");
   for (const PointSet& p : f.points) chart.series.push_back(point_series(p));
-  return chart;
+  return {chart, ""};
 }
 
-plot::Figure parameter_figure(const FigureSpec& f, Evaluator& ev) {
+Built build_body(const ParameterFigure& f, Evaluator& ev, const figures::FigureSize&) {
   plot::XYChart chart;
   chart.x = {f.x_label, f.log_x ? plot::ScaleKind::kLog10 : plot::ScaleKind::kLinear, f.x_range};
   chart.y = {f.y_label.empty() ? "Critical speed (rpm)" : f.y_label,
@@ -217,36 +218,22 @@ plot::Figure parameter_figure(const FigureSpec& f, Evaluator& ev) {
     ++index;
   }
   for (const PointSet& p : f.points) chart.series.push_back(point_series(p));
-  return chart;
+  return {chart, ""};
 }
 
-plot::Figure campbell_figure(const FigureSpec& f, Evaluator& ev) {
-  return figures::campbell_chart(ev.campbell(f.source->name, f.source->variant, f.source->where));
+Built build_body(const BearingCoefficientsFigure& f, Evaluator& ev, const figures::FigureSize&) {
+  const Case& c = ev.variant_case(f.source.name, f.source.variant, f.source.where);
+  check_bearing_reference(c, f.bearing, f.bearing_key);
+  return {figures::bearing_coefficient_chart(c, f.bearing, f.speeds.speeds_rpm()), ""};
+}
+
+Built build_body(const CampbellFigure& f, Evaluator& ev, const figures::FigureSize&) {
+  return {figures::campbell_chart(ev.campbell(f.source.name, f.source.variant, f.source.where)),
+          ""};
 }
 
 Built build_figure(const FigureSpec& f, Evaluator& ev, const figures::FigureSize& size) {
-  switch (f.kind) {
-    case FigureKind::kSchematic:
-      return schematic_figure(f, ev, size);
-    case FigureKind::kResponse:
-      return {response_figure(f, ev), ""};
-    case FigureKind::kOrbits:
-      return {orbit_figure(f, ev), ""};
-    case FigureKind::kModeShapes:
-      return {shape_figure(f, ev), ""};
-    case FigureKind::kCriticalSpeedMap:
-      return {map_figure(f, ev), ""};
-    case FigureKind::kParameter:
-      return {parameter_figure(f, ev), ""};
-    case FigureKind::kBearingCoefficients: {
-      const Case& c = ev.variant_case(f.source->name, f.source->variant, f.source->where);
-      check_bearing_reference(c, f.bearing, f.bearing_key);
-      return {figures::bearing_coefficient_chart(c, f.bearing, f.speeds->speeds_rpm()), ""};
-    }
-    case FigureKind::kCampbell:
-      return {campbell_figure(f, ev), ""};
-  }
-  return {};
+  return std::visit([&](const auto& body) { return build_body(body, ev, size); }, f.body);
 }
 
 // ---- tables ----
@@ -335,6 +322,52 @@ Table build_table(const TableSpec& spec, Evaluator& ev) {
   return t;
 }
 
+// Each kind's results, registered with `ev` (Evaluator::need) before anything is solved. The
+// schematic, the critical speed map and the bearing coefficients are read from the case or solved
+// on demand, and need nothing registered.
+template <typename Body>
+void register_needs(const Body&, Evaluator&) {}
+
+void register_needs(const OrbitsFigure& f, Evaluator& ev) {
+  ResultNeeds needs;
+  needs.orbit_rpm.insert(f.speed_rpm);
+  ev.need(f.source.name, f.source.variant, needs, f.source.where);
+}
+
+void register_needs(const ModeShapesFigure& f, Evaluator& ev) {
+  for (const ShapeSpec& shape : f.shapes) {
+    ResultNeeds needs;
+    if (shape.mode > 0)
+      needs.critical_speeds = shape.mode;
+    else
+      needs.shape_rpm.insert(shape.speed_rpm);
+    ev.need(shape.source.name, shape.source.variant, needs, shape.source.where);
+  }
+}
+
+void register_needs(const ParameterFigure& f, Evaluator& ev) {
+  for (const ParameterSeries& series : f.series)
+    for (const CaseRef& ref : series.cases) {
+      ResultNeeds needs;
+      needs.critical_speeds = series.mode;
+      ev.need(ref.name, ref.variant, needs, ref.where);
+    }
+}
+
+void register_needs(const ResponseFigure& f, Evaluator& ev) {
+  for (const CurveSpec& curve : f.curves) {
+    ResultNeeds needs;
+    needs.response_nodes.insert(curve.node);
+    ev.need(curve.source.name, curve.source.variant, needs, curve.source.where);
+  }
+}
+
+void register_needs(const CampbellFigure& f, Evaluator& ev) {
+  ResultNeeds needs;
+  needs.campbell = true;
+  ev.need(f.source.name, f.source.variant, needs, f.source.where);
+}
+
 // Registers with `ev` what every figure and table of `definition` reads of its variants' results
 // (Evaluator::need), so that each variant is solved once, with just that: the response at the
 // nodes of curves and major_at cells, peaks at the nodes of peak cells, Campbell diagrams, the
@@ -365,38 +398,7 @@ void register_result_needs(const ReportDefinition& definition, Evaluator& ev) {
       }
       const FigureSpec& f = std::get<FigureSpec>(item);
       if (!f.pending.empty()) continue;  // not drawn
-      if (f.kind == FigureKind::kOrbits && f.source) {
-        ResultNeeds needs;
-        needs.orbit_rpm.insert(f.speed_rpm);
-        ev.need(f.source->name, f.source->variant, needs, f.source->where);
-      } else if (f.kind == FigureKind::kModeShapes) {
-        for (const ShapeSpec& shape : f.shapes) {
-          ResultNeeds needs;
-          if (shape.mode > 0)
-            needs.critical_speeds = shape.mode;
-          else
-            needs.shape_rpm.insert(shape.speed_rpm);
-          ev.need(shape.source.name, shape.source.variant, needs, shape.source.where);
-        }
-      } else if (f.kind == FigureKind::kParameter) {
-        for (const ParameterSeries& series : f.series)
-          for (const CaseRef& ref : series.cases) {
-            ResultNeeds needs;
-            needs.critical_speeds = series.mode;
-            ev.need(ref.name, ref.variant, needs, ref.where);
-          }
-      }
-      if (f.kind == FigureKind::kResponse) {
-        for (const CurveSpec& curve : f.curves) {
-          ResultNeeds needs;
-          needs.response_nodes.insert(curve.node);
-          ev.need(curve.source.name, curve.source.variant, needs, curve.source.where);
-        }
-      } else if (f.kind == FigureKind::kCampbell && f.source) {
-        ResultNeeds needs;
-        needs.campbell = true;
-        ev.need(f.source->name, f.source->variant, needs, f.source->where);
-      }
+      std::visit([&](const auto& body) { register_needs(body, ev); }, f.body);
     }
 }
 
