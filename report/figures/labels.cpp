@@ -37,4 +37,9 @@ std::string_view damping_unit(const UnitFactors& units) {
   return units.system == UnitSystem::kUS ? "lbf·s/in" : "N·s/m";
 }
 
+VibrationUnit vibration_unit(const UnitFactors& units) {
+  if (units.system == UnitSystem::kUS) return {"mils", 1.0 / 25.4e-6};
+  return {"µm", 1e6};
+}
+
 }  // namespace rotor::figures

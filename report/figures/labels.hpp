@@ -21,4 +21,13 @@ std::string_view unbalance_unit(const UnitFactors& units);
 std::string_view stiffness_unit(const UnitFactors& units);
 std::string_view damping_unit(const UnitFactors& units);
 
+// The unit vibration amplitudes are read in, by the field's custom (API 684 quotes µm for SI
+// machines and mils for US ones): its name and how many of it make a metre.
+struct VibrationUnit {
+  std::string_view name;
+  double per_metre = 1.0;
+};
+// µm (1e6 per m) for SI cases, mils (0.001 in = 25.4 µm exactly) for US ones.
+VibrationUnit vibration_unit(const UnitFactors& units);
+
 }  // namespace rotor::figures

@@ -1,5 +1,5 @@
 #pragma once
-// Whirl orbits along the rotor at one speed, to one scale (thesis appendix B ellipses).
+// Whirl orbits along the rotor at one speed (thesis appendix B ellipses).
 #include <complex>
 #include <cstddef>
 #include <string>
@@ -12,10 +12,19 @@
 namespace rotor::figures {
 
 // One panel per node of `nodes` (0-based), labelled "node n — forward/backward", amplitudes in
-// the case's length unit (displacements of every user node, from ResponseModel). A singular
+// µm (SI case) or mils (US case), vibration_unit (displacements of every user node, from
+// ResponseModel). `own_scales`: every panel to its own scale (plot::OrbitGrid). A singular
 // solution gives a grid without panels.
 plot::OrbitGrid orbit_grid(const Case& c,
                            const NodeDisplacements& displacements,
-                           const std::vector<std::size_t>& nodes);
+                           const std::vector<std::size_t>& nodes,
+                           bool own_scales = false);
+
+// The nodes (0-based, ascending) a design report draws orbits at: every probe's, bearing's and
+// disk's node (where an engineer reads or limits vibration), with `peak_node` (the station whose
+// response peak the orbits are at) among them. Beyond kMaxOrbitPanels, the probes' and
+// bearings' nodes and `peak_node` first, then disks' nodes evenly spread, up to kMaxOrbitPanels.
+inline constexpr std::size_t kMaxOrbitPanels = 12;
+std::vector<std::size_t> orbit_stations(const Case& c, std::size_t peak_node);
 
 }  // namespace rotor::figures

@@ -24,13 +24,16 @@ ShapeCurve normalized_x_curve(const DeflectedShape& shape, double to_case_length
   return curve;
 }
 
-plot::ShapePanels shape_panels(const Case& c, std::span<const ShapePanelData> panels, int columns) {
+plot::ShapePanels shape_panels(const Case& c,
+                               std::span<const ShapePanelData> panels,
+                               int columns,
+                               std::string_view y_label) {
   plot::ShapePanels figure;
   figure.outline = rotor_outline(c);
   figure.columns = columns;
   figure.z_axis = {fmt::format("Axial position ({})", c.units.length_name())};
   // Short: the label runs along one panel, which may be only a few centimetres high.
-  figure.y_axis = {"x / max |x|", plot::ScaleKind::kLinear, plot::Domain{-1.15, 1.15}};
+  figure.y_axis = {markup(y_label), plot::ScaleKind::kLinear, plot::Domain{-1.15, 1.15}};
   for (const ShapePanelData& data : panels) {
     plot::ShapePanel panel;
     panel.title = markup(data.title);

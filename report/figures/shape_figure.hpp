@@ -4,6 +4,7 @@
 #include <complex>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotor/analysis/deflected_shape.hpp"
@@ -31,7 +32,11 @@ struct ShapePanelData {
 // whole shape is in phase, so this is the mode shape; the sign makes that point positive).
 ShapeCurve normalized_x_curve(const DeflectedShape& shape, double to_case_length);
 
-// Panels in `columns` columns over the outline of `c`.
-plot::ShapePanels shape_panels(const Case& c, std::span<const ShapePanelData> panels, int columns);
+// Panels in `columns` columns over the outline of `c`; `y_label` names what the curves are
+// normalized by (short: it runs along one panel).
+plot::ShapePanels shape_panels(const Case& c,
+                               std::span<const ShapePanelData> panels,
+                               int columns,
+                               std::string_view y_label = "x / max |x|");
 
 }  // namespace rotor::figures

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "figures/campbell_chart.hpp"
 #include "figures/labels.hpp"
@@ -103,24 +104,34 @@ std::vector<StandardFigure> standard_figures(const Case& c, const CaseResults& r
         StandardFigure f;
         f.kind = StandardFigure::Kind::kOrbits;
         f.file.stem = fmt::format("orbits-peak{}", index);
+        // The station of the largest peak of this mode: the orbits' reason to be drawn.
+        std::size_t peak_node = 0;
+        double largest = -1.0;
+        for (const ResponsePeak& p : results.peaks)
+          if (std::abs(p.spin_speed - at.peak_speed) <= 0.01 * at.peak_speed &&
+              (p.unbounded ? 1e300 : p.major) > largest) {
+            largest = p.unbounded ? 1e300 : p.major;
+            peak_node = p.node;
+          }
+        const std::vector<std::size_t> stations = orbit_stations(c, peak_node);
         // Square panels, at most four a row; the height follows from the rows (panel, its
         // title, and the scale bar under the grid).
-        const std::size_t nodes = c.rotor.node_count();
+        const std::size_t nodes = stations.size();
         const std::size_t columns = std::min<std::size_t>(nodes, 4);
         const std::size_t rows = (nodes + columns - 1) / columns;
         const double panel_px = 0.95 * f.file.size.width_px / static_cast<double>(columns);
         f.file.size.height_px = static_cast<int>(
             std::min(1600.0, static_cast<double>(rows) * (panel_px + 40.0) + 70.0));
-        std::vector<std::size_t> all;
-        for (std::size_t n = 0; n < nodes; ++n) all.push_back(n);
-        plot::OrbitGrid grid = orbit_grid(c, at.displacements, all);
+        plot::OrbitGrid grid = orbit_grid(c, at.displacements, stations, true);
         grid.columns = static_cast<int>(columns);
         f.file.figure = std::move(grid);
         f.caption = fmt::format(
-            "Whirl orbits at every node at the response peak near {:.0f} rpm{}, to one scale; "
+            "Whirl orbits at the probes', bearings' and disks' nodes at the response peak near "
+            "{:.0f} rpm{}, in {}, each panel to its own scale (its half-width in its corner); "
             "the dot is the position at t = 0, the arrow the direction of travel.",
             rad_per_s_to_rpm(at.peak_speed),
-            at.unbounded ? " (just below the undamped resonance)" : "");
+            at.unbounded ? " (just below the undamped resonance)" : "",
+            vibration_unit(c.units).name);
         out.push_back(std::move(f));
       }
     }
@@ -168,7 +179,8 @@ std::vector<StandardFigure> standard_figures(const Case& c, const CaseResults& r
     const int columns = panels.size() > 3 ? 2 : 1;
     const std::size_t rows = (panels.size() + columns - 1) / columns;
     f.file.size.height_px = static_cast<int>(std::min<std::size_t>(120 + 250 * rows, 1600));
-    f.file.figure = shape_panels(c, panels, columns);
+    f.file.figure =
+        shape_panels(c, panels, columns, coupled ? "x, y / max(|x|, |y|)" : "x / max |x|");
     f.caption =
         coupled ? "Mode shapes of the undamped critical speeds on anisotropic bearings (coupled "
                   "x–y analysis, whirl forward or backward with its signed ellipticity): x "

@@ -119,4 +119,11 @@ void Canvas::marker(
   }
 }
 
+TextStyle Canvas::fitted(std::string_view markup, TextStyle style, double max_width) {
+  const double floor_pt = std::max(5.0, 0.6 * style.size_pt);
+  while (style.size_pt > floor_pt && text_extents(markup, style).width > max_width)
+    style.size_pt = std::max(floor_pt, style.size_pt - 0.5);
+  return style;
+}
+
 }  // namespace rotor::plot

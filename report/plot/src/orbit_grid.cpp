@@ -72,18 +72,33 @@ Whirl whirl_direction(std::complex<double> x, std::complex<double> y) {
   return s > 0.0 ? Whirl::kForward : Whirl::kBackward;
 }
 
+namespace {
+
+// The largest |x| or |y| of the orbit of `p`, 0 when it cannot be drawn.
+double orbit_reach(const OrbitPanel& p) {
+  double r = 0.0;
+  if (!drawable(p)) return r;
+  for (int i = 0; i < kOrbitSamples; ++i) {
+    const Point q = orbit_at(p, 2.0 * std::numbers::pi * i / kOrbitSamples);
+    r = std::max({r, std::abs(q.x), std::abs(q.y)});
+  }
+  return r;
+}
+
+double view_extent(double reach) {
+  if (!(reach > 0.0) || !std::isfinite(reach)) return 1.0;
+  return round_up_fine(reach * 1.05);
+}
+
+}  // namespace
+
 double orbit_grid_extent(const OrbitGrid& grid) {
   double r = 0.0;
-  for (const OrbitPanel& p : grid.panels) {
-    if (!drawable(p)) continue;
-    for (int i = 0; i < kOrbitSamples; ++i) {
-      const Point q = orbit_at(p, 2.0 * std::numbers::pi * i / kOrbitSamples);
-      r = std::max({r, std::abs(q.x), std::abs(q.y)});
-    }
-  }
-  if (!(r > 0.0) || !std::isfinite(r)) return 1.0;
-  return round_up_fine(r * 1.05);
+  for (const OrbitPanel& p : grid.panels) r = std::max(r, orbit_reach(p));
+  return view_extent(r);
 }
+
+double orbit_panel_extent(const OrbitPanel& panel) { return view_extent(orbit_reach(panel)); }
 
 void draw(const OrbitGrid& grid, Canvas& canvas, double width, double height) {
   const double m = kTheme.outer_margin;
@@ -122,7 +137,7 @@ void draw(const OrbitGrid& grid, Canvas& canvas, double width, double height) {
   const double x0 = m + (avail_w - cell_w * columns) / 2.0 + kCellGap / 2.0;
 
   const double extent = orbit_grid_extent(grid);
-  const double k = side / 2.0 / extent;  // points per displacement unit
+  const double grid_k = side / 2.0 / extent;  // points per displacement unit
   const Stroke frame{kTheme.grid.tint(-0.3), 0.5, {}};
   const Stroke cross{kTheme.grid.tint(-0.15), 0.5, {}};
 
@@ -130,7 +145,8 @@ void draw(const OrbitGrid& grid, Canvas& canvas, double width, double height) {
     const OrbitPanel& p = grid.panels[static_cast<std::size_t>(i)];
     const double cx0 = x0 + (i % columns) * cell_w;
     const double cy0 = top + (i / columns) * cell_h;
-    canvas.text({cx0 + side / 2.0, cy0 + label_h}, p.label, label_style);
+    canvas.text({cx0 + side / 2.0, cy0 + label_h}, p.label,
+                canvas.fitted(p.label, label_style, cell_w - 2.0));
     const Rect box{cx0, cy0 + label_h + 2.0, side, side};
     const Point c{box.x + side / 2.0, box.y + side / 2.0};
     canvas.stroke_rect(box, frame);
@@ -141,6 +157,15 @@ void draw(const OrbitGrid& grid, Canvas& canvas, double width, double height) {
       ts.colour = kTheme.muted;
       canvas.text(c, "no data", ts);
       continue;
+    }
+    const double panel_extent = grid.own_scales ? orbit_panel_extent(p) : extent;
+    const double k = side / 2.0 / panel_extent;
+    if (grid.own_scales) {
+      TextStyle ts = text_style(kTheme.annotation_pt - 1.0, HAlign::kLeft, VAlign::kBottom);
+      ts.colour = kTheme.muted;
+      canvas.text(
+          {box.x + 3.0, box.bottom() - 2.0},
+          fmt::format("±{} {}", format_linear(panel_extent, panel_extent / 100.0), grid.unit), ts);
     }
     const Whirl w = whirl_direction(p.x, p.y);
     const Colour colour = whirl_colour(w);
@@ -171,24 +196,29 @@ void draw(const OrbitGrid& grid, Canvas& canvas, double width, double height) {
   // The common scale, the keyphasor and the colour key in one line under the grid.
   const double y = top + rows * cell_h + kTheme.gap;
   const double bar = nice_num(extent / 2.0, true);
-  const double bar_pt = bar * k;
+  const double bar_pt = grid.own_scales ? 0.0 : bar * grid_k;
   const TextStyle note = text_style(kTheme.annotation_pt, HAlign::kLeft, VAlign::kMiddle);
   const std::string bar_label =
-      fmt::format("{} {}; panels ±{} {}", format_linear(bar, bar / 10.0), grid.unit,
-                  format_linear(extent, extent / 100.0), grid.unit);
+      grid.own_scales
+          ? fmt::format("own scale per panel (±{}, lower left)", grid.unit)
+          : fmt::format("{} {}; panels ±{} {}", format_linear(bar, bar / 10.0), grid.unit,
+                        format_linear(extent, extent / 100.0), grid.unit);
   const std::string dot_label = "t = 0 (keyphasor)";
   const std::string fwd_label = "forward whirl";
   const std::string bwd_label = "backward whirl";
-  const double w_total = bar_pt + 4.0 + canvas.text_extents(bar_label, note).width + 16.0 + 8.0 +
+  const double w_total = (grid.own_scales ? 0.0 : bar_pt + 4.0) +
+                         canvas.text_extents(bar_label, note).width + 16.0 + 8.0 +
                          canvas.text_extents(dot_label, note).width + 16.0 + 16.0 +
                          canvas.text_extents(fwd_label, note).width + 10.0 + 16.0 +
                          canvas.text_extents(bwd_label, note).width;
   double x = std::max(m, (width - w_total) / 2.0);
   const Stroke bar_stroke{kTheme.text, 1.0, {}};
-  canvas.line({x, y}, {x + bar_pt, y}, bar_stroke);
-  canvas.line({x, y - 3.0}, {x, y + 3.0}, bar_stroke);
-  canvas.line({x + bar_pt, y - 3.0}, {x + bar_pt, y + 3.0}, bar_stroke);
-  x += bar_pt + 4.0;
+  if (!grid.own_scales) {
+    canvas.line({x, y}, {x + bar_pt, y}, bar_stroke);
+    canvas.line({x, y - 3.0}, {x, y + 3.0}, bar_stroke);
+    canvas.line({x + bar_pt, y - 3.0}, {x + bar_pt, y + 3.0}, bar_stroke);
+    x += bar_pt + 4.0;
+  }
   canvas.text({x, y}, bar_label, note);
   x += canvas.text_extents(bar_label, note).width + 16.0;
   canvas.circle_path({x + 2.4, y}, 2.4);

@@ -115,7 +115,8 @@ void draw(const ShapePanels& fig, Canvas& canvas, double width, double height) {
     }
     if (i < static_cast<int>(fig.panels.size())) {
       const ShapePanel& p = fig.panels[static_cast<std::size_t>(i)];
-      canvas.text({f.area.x, f.area.y - 2.0}, p.title, title_style);
+      canvas.text({f.area.x, f.area.y - 2.0}, p.title,
+                  canvas.fitted(p.title, title_style, f.area.width));
       for (std::size_t s = 0; s < p.series.size(); ++s) {
         draw_series(canvas, f, p.series[s], static_cast<int>(s));
       }

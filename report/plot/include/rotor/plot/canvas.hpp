@@ -80,6 +80,11 @@ class Canvas {
 
   // The helpers below only compose the primitives.
 
+  // `style` with its size reduced (down to 60 %, at least 5 pt) until `markup` is at most
+  // `max_width` wide: panel titles of a dense grid stay inside their panel instead of running into
+  // the next one.
+  TextStyle fitted(std::string_view markup, TextStyle style, double max_width);
+
   // Strokes consecutive points as one path; fewer than two points draw nothing.
   void polyline(std::span<const Point> points, const Stroke& stroke);
   void line(Point a, Point b, const Stroke& stroke);
