@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "figures/bearing_figure.hpp"
 #include "figures/campbell_chart.hpp"
 #include "figures/labels.hpp"
 #include "figures/orbit_figure.hpp"
+#include "figures/probe_response_figure.hpp"
 #include "figures/response_chart.hpp"
 #include "figures/rotor_drawing.hpp"
 #include "figures/shape_figure.hpp"
@@ -136,6 +138,50 @@ std::vector<StandardFigure> standard_figures(const Case& c, const CaseResults& r
       }
     }
   }
+  if (!c.one_mass && !c.probes.empty()) {
+    // The case's own unbalance (when it has one and a sweep), then each unbalance case.
+    const auto add = [&](const std::string& name, const UnbalanceResponse& r,
+                         const std::vector<ResponsePeak>& peaks,
+                         const std::vector<SeparationMargin>& margins, std::string stem) {
+      if (r.spin_speeds.empty()) return;
+      StandardFigure f;
+      f.kind = StandardFigure::Kind::kProbeResponse;
+      f.file.stem = std::move(stem);
+      f.file.size.height_px = 640;
+      f.file.figure = probe_response_chart(c, r, peaks, margins, results.checks, name);
+      f.caption = fmt::format(
+          "Unbalance response at the probes{}: amplitude peak to peak in {} along each probe's "
+          "direction and its phase lag{}.",
+          name.empty() ? " (the case's own unbalances)"
+                       : fmt::format(" for the unbalance case '{}'", name),
+          vibration_unit(c.units).name,
+          c.operating ? "; operating range shaded grey, the separation margin each response "
+                        "peak requires (API 684) shaded orange beside it, the vibration limit "
+                        "A_vl dashed across the operating range"
+                      : "");
+      out.push_back(std::move(f));
+    };
+    if (!c.rotor.unbalances.empty())
+      add("", results.response, results.peaks, results.peak_margins, "probes");
+    for (std::size_t i = 0; i < results.unbalance_cases.size(); ++i) {
+      const UnbalanceCaseResult& u = results.unbalance_cases[i];
+      add(u.name, u.response, u.peaks, {}, fmt::format("probes-case{}", i + 1));
+    }
+  }
+  if (!c.one_mass && !c.sweep_rpm.empty())
+    for (std::size_t b = 0; b < c.rotor.bearings.size(); ++b) {
+      if (!c.rotor.bearings[b].is_tabulated()) continue;
+      StandardFigure f;
+      f.kind = StandardFigure::Kind::kBearingCoefficients;
+      f.file.stem = fmt::format("bearing{}", b + 1);
+      f.file.size.height_px = 640;
+      f.file.figure = bearing_coefficient_chart(c, b, c.sweep_rpm);
+      f.caption = fmt::format(
+          "Coefficients of bearing '{}' (node {}) over the sweep, as the analyses interpolate "
+          "its table: stiffness above, damping below; direct terms solid, cross-coupled dashed.",
+          c.rotor.bearings[b].name, c.rotor.bearings[b].node + 1);
+      out.push_back(std::move(f));
+    }
   if (results.critical_speeds && !results.critical_speeds->spin_speeds.empty()) {
     const std::vector<double>& speeds = results.critical_speeds->spin_speeds;
     const std::vector<DeflectedShape>& shapes = results.critical_shapes;

@@ -1,7 +1,8 @@
 #pragma once
 // The standard figures of one case, as `rotor plot` writes them and the design report shows
 // them: schematic, Bode plot at every station, orbits at every response peak, mode shapes of the
-// critical speeds, Campbell diagram.
+// critical speeds, Campbell diagram; with [[probe]]s, the probes' Bode plot of the case's own
+// unbalance and of each [[unbalance_case]]; each tabulated bearing's coefficients over the sweep.
 #include <string>
 #include <vector>
 
@@ -12,7 +13,15 @@
 namespace rotor::figures {
 
 struct StandardFigure {
-  enum class Kind { kSchematic, kResponse, kOrbits, kModeShapes, kCampbell };
+  enum class Kind {
+    kSchematic,
+    kResponse,
+    kOrbits,
+    kModeShapes,
+    kCampbell,
+    kProbeResponse,        // per unbalance case, at the probes (probe_response_figure.hpp)
+    kBearingCoefficients,  // per speed-dependent bearing, over the sweep
+  };
   Kind kind = Kind::kSchematic;
   FigureFile file;
   std::string caption;  // plain text

@@ -281,6 +281,19 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
   }
 
   const PlotFrame& up = layout.upper;
+  const auto shade = [&](const PlotFrame& f) {
+    for (const XBand& b : chart.bands) {
+      const double a = f.to_canvas(b.from, f.y.from_unit(0.5)).x;
+      const double z = f.to_canvas(b.to, f.y.from_unit(0.5)).x;
+      const double lo = std::max(f.area.x, std::min(a, z));
+      const double hi = std::min(f.area.right(), std::max(a, z));
+      if (!(hi > lo)) continue;  // outside the axis, or not placeable (NaN)
+      canvas.fill_rect({lo, f.area.y, hi - lo, f.area.height},
+                       kTheme.series_colour(b.colour).tint(b.tint));
+    }
+  };
+  shade(up);
+  if (layout.lower) shade(*layout.lower);
   draw_grid(canvas, up);
   if (layout.lower) draw_grid(canvas, *layout.lower);
 

@@ -18,6 +18,15 @@ struct VerticalMarker {
   int colour = 6;       // palette index; black by default
 };
 
+// A shaded span of x across every panel, under the data (an operating speed range, a separation
+// margin band): the palette colour `colour` mixed toward white by `tint`. Bands have no legend
+// entry: the figure's caption names them.
+struct XBand {
+  double from = 0.0, to = 0.0;
+  int colour = 6;
+  double tint = 0.85;
+};
+
 // Where the legend goes. kOutside is a column right of the plot, kAbove a single row between
 // the title and the plot.
 enum class LegendPlacement {
@@ -50,6 +59,7 @@ struct XYChart {
   Axis y{};
   std::vector<Series> series{};
   std::vector<VerticalMarker> markers{};
+  std::vector<XBand> bands{};
   std::optional<LowerPanel> lower{};
   LegendPlacement legend = LegendPlacement::kAuto;
 };

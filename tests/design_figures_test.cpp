@@ -1,0 +1,105 @@
+// The API 684 exhibits among the standard figures (report/figures/): the Campbell diagram with
+// each point's log decrement and whirl, the 1x crossings and the instability onsets; the probes'
+// Bode plot in µm / mils peak to peak with the operating range, the separation margin bands and
+// A_vl. Each is checked against the results it was given, built by hand with known values.
+#include <gtest/gtest.h>
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "figures/campbell_chart.hpp"
+#include "figures/probe_response_figure.hpp"
+#include "rotor/conventions.hpp"
+#include "rotor/io/case_file.hpp"
+
+namespace rotor::figures {
+namespace {
+
+DampedMode mode(double whirl_rpm, double log_decrement, int whirl) {
+  DampedMode m;
+  m.whirl_frequency = rpm_to_rad_per_s(whirl_rpm);
+  m.log_decrement = log_decrement;
+  m.whirl = whirl;
+  return m;
+}
+
+// Markers of `chart` at (x, y) within 1e-9 rpm, in series of palette colour `colour` and the
+// given fill (filled = forward).
+int markers_at(const plot::XYChart& chart, double x, double y, int colour, bool filled) {
+  int n = 0;
+  for (const plot::Series& s : chart.series) {
+    if (s.style != plot::SeriesStyle::kMarkers || s.colour != colour || s.filled_markers != filled)
+      continue;
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (std::abs(s.x[i] - x) < 1e-9 && std::abs(s.y[i] - y) < 1e-9) ++n;
+  }
+  return n;
+}
+
+TEST(CampbellChart, PointsByLogDecrementAndWhirlCrossingsAndOnsets) {
+  CampbellDiagram d;
+  d.points.resize(2);
+  d.points[0].spin_speed = rpm_to_rad_per_s(1000);
+  d.points[0].modes = {mode(900, 0.5, -1), mode(1100, 0.05, +1)};
+  d.points[1].spin_speed = rpm_to_rad_per_s(3000);
+  d.points[1].modes = {mode(800, 0.2, -1), mode(1200, -0.02, +1)};
+  d.crossings.push_back({1, rpm_to_rad_per_s(1150), +1, 0.03});
+  d.instabilities.push_back({1, rpm_to_rad_per_s(2500), rpm_to_rad_per_s(1180), +1, true});
+  const plot::XYChart chart = campbell_chart(d);
+  // Classes (palette): unstable vermillion 1, < 0.1 orange 4, < 0.3 sky blue 5, >= 0.3 green 2.
+  EXPECT_EQ(markers_at(chart, 1000, 900, 2, false), 1);   // backward, 0.5
+  EXPECT_EQ(markers_at(chart, 1000, 1100, 4, true), 1);   // forward, 0.05
+  EXPECT_EQ(markers_at(chart, 3000, 800, 5, false), 1);   // backward, 0.2
+  EXPECT_EQ(markers_at(chart, 3000, 1200, 1, true), 1);   // forward, unstable
+  EXPECT_EQ(markers_at(chart, 1150, 1150, 6, false), 1);  // the crossing, on the 1x line
+  ASSERT_EQ(chart.markers.size(), 1u);
+  EXPECT_NEAR(chart.markers[0].x, 2500.0, 1e-9);
+  EXPECT_EQ(chart.markers[0].label, "mode 2 unstable");
+}
+
+TEST(ProbeResponseChart, PeakToPeakInMilsPhaseLagBandsAndLimit) {
+  const Case c = parse_case(
+      "[case]\nname = \"p\"\nunits = \"US\"\n\n[[material]]\nname = \"steel\"\nE = 3e7\n"
+      "density = 0.283\n\n[[section]]\nlength = 10\nod = 2\n\n[[section]]\nlength = 10\nod = 2\n\n"
+      "[[bearing]]\nnode = 1\nk = 1e5\n\n[[bearing]]\nnode = 3\nk = 1e5\n\n"
+      "[[probe]]\nname = \"A\"\nnode = 2\nangle = 45\n\n[[unbalance]]\nnode = 2\namount = 0.1\n\n"
+      "[sweep]\nfrom = 1000\nto = 5000\npoints = 2\n\n[operating]\nfrom = 2000\nto = 3000\n",
+      "p.toml");
+  UnbalanceResponse r;
+  r.spin_speeds = {rpm_to_rad_per_s(1000), rpm_to_rad_per_s(5000)};
+  r.status = {SolveStatus::kOk, SolveStatus::kOk};
+  r.node_count = 3;
+  // A circular forward orbit of radius 1 mil = 25.4e-6 m at node 2: x = A, y = -i A.
+  const double a = 25.4e-6;
+  r.x = {0.0, a, 0.0, 0.0, a, 0.0};
+  r.y = {0.0, std::complex<double>(0.0, -a), 0.0, 0.0, std::complex<double>(0.0, -a), 0.0};
+  SeparationMargin below;
+  below.position = SeparationMargin::Position::kBelow;
+  below.amplification_known = true;
+  below.required_percent = 10.0;
+  VibrationChecks checks;
+  checks.probes.push_back({"", "A", 2.0 * 25.4e-6, 0.0, 0.0, 0.0});
+  const plot::XYChart chart =
+      probe_response_chart(c, r, {ResponsePeak{1, 1.0, 0.0, false}}, {below}, checks, "");
+  ASSERT_GE(chart.series.size(), 2u);
+  // P = X cos 45° + Y sin 45° = A e^{-i 45°}: |P| = A, so 2 mils peak to peak, lagging 45°.
+  EXPECT_NEAR(chart.series[0].y[0], 2.0, 1e-12);
+  EXPECT_NEAR(chart.series[0].y[1], 2.0, 1e-12);
+  ASSERT_TRUE(chart.lower);
+  EXPECT_NEAR(chart.lower->series[0].y[0], 45.0, 1e-9);
+  // The margin band below the range, [2000 (1 - 0.10), 2000], then the range itself.
+  ASSERT_EQ(chart.bands.size(), 2u);
+  EXPECT_NEAR(chart.bands[0].from, 1800.0, 1e-9);
+  EXPECT_NEAR(chart.bands[0].to, 2000.0, 1e-9);
+  EXPECT_NEAR(chart.bands[1].from, 2000.0, 1e-9);
+  EXPECT_NEAR(chart.bands[1].to, 3000.0, 1e-9);
+  // A_vl across the operating range, in mils.
+  const plot::Series& limit = chart.series[1];
+  EXPECT_EQ(limit.x, (std::vector<double>{2000.0, 3000.0}));
+  EXPECT_NEAR(limit.y[0], 2.0, 1e-12);
+  EXPECT_NE(chart.y.label.find("mils pk-pk"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotor::figures
