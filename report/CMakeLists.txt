@@ -26,6 +26,7 @@ add_library(rotor_report STATIC
   figures/orbit_figure.cpp
   figures/shape_figure.cpp
   figures/bearing_figure.cpp
+  figures/critical_speed_map_figure.cpp
   figures/probe_response_figure.cpp
   figures/standard_figures.cpp
   report/markdown.cpp

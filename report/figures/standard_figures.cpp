@@ -7,6 +7,7 @@
 
 #include "figures/bearing_figure.hpp"
 #include "figures/campbell_chart.hpp"
+#include "figures/critical_speed_map_figure.hpp"
 #include "figures/labels.hpp"
 #include "figures/orbit_figure.hpp"
 #include "figures/probe_response_figure.hpp"
@@ -239,6 +240,21 @@ std::vector<StandardFigure> standard_figures(const Case& c, const CaseResults& r
                       choice == BearingStiffnessChoice::kXX   ? "their kxx"
                       : choice == BearingStiffnessChoice::kYY ? "their kyy"
                                                               : "their mean direct stiffness");
+    out.push_back(std::move(f));
+  }
+  if (results.critical_speed_map && !c.one_mass) {
+    StandardFigure f;
+    f.kind = StandardFigure::Kind::kCriticalSpeedMap;
+    f.file.stem = "critical-speed-map";
+    f.file.size.height_px = 640;
+    f.file.figure = critical_speed_map_chart(c, *results.critical_speed_map);
+    f.caption = fmt::format(
+        "Undamped critical speed map: the critical speeds against an isotropic support "
+        "stiffness at every bearing, with the rigid-support and free-free asymptotes, and each "
+        "bearing's kxx (solid) and kyy (dashed) against speed{}: where a bearing curve meets a "
+        "mode's curve lies that mode's critical speed on the real bearings{}.",
+        c.sweep_rpm.empty() ? " (none: the case has no [sweep])" : " over the sweep",
+        c.operating ? "; operating range shaded" : "");
     out.push_back(std::move(f));
   }
   if (!results.campbell.points.empty()) {

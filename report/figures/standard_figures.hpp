@@ -21,6 +21,7 @@ struct StandardFigure {
     kCampbell,
     kProbeResponse,        // per unbalance case, at the probes (probe_response_figure.hpp)
     kBearingCoefficients,  // per speed-dependent bearing, over the sweep
+    kCriticalSpeedMap,     // [critical_speed_map] with the bearings' kxx, kyy
   };
   Kind kind = Kind::kSchematic;
   FigureFile file;

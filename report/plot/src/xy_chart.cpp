@@ -294,6 +294,15 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
   };
   shade(up);
   if (layout.lower) shade(*layout.lower);
+  for (const XBand& b : chart.y_bands) {
+    const double a = up.to_canvas(up.x.from_unit(0.5), b.from).y;
+    const double z = up.to_canvas(up.x.from_unit(0.5), b.to).y;
+    const double lo = std::max(up.area.y, std::min(a, z));
+    const double hi = std::min(up.area.bottom(), std::max(a, z));
+    if (!(hi > lo)) continue;
+    canvas.fill_rect({up.area.x, lo, up.area.width, hi - lo},
+                     kTheme.series_colour(b.colour).tint(b.tint));
+  }
   draw_grid(canvas, up);
   if (layout.lower) draw_grid(canvas, *layout.lower);
 

@@ -60,6 +60,9 @@ struct XYChart {
   std::vector<Series> series{};
   std::vector<VerticalMarker> markers{};
   std::vector<XBand> bands{};
+  // Shaded spans of y in the main panel (from, to in y units), e.g. an operating speed range on
+  // a critical speed map.
+  std::vector<XBand> y_bands{};
   std::optional<LowerPanel> lower{};
   LegendPlacement legend = LegendPlacement::kAuto;
 };
