@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "figures/campbell_chart.hpp"
+#include "figures/critical_speed_map_figure.hpp"
 #include "figures/probe_response_figure.hpp"
 #include "rotor/conventions.hpp"
 #include "rotor/io/case_file.hpp"
@@ -99,6 +100,33 @@ TEST(ProbeResponseChart, PeakToPeakInMilsPhaseLagBandsAndLimit) {
   EXPECT_EQ(limit.x, (std::vector<double>{2000.0, 3000.0}));
   EXPECT_NEAR(limit.y[0], 2.0, 1e-12);
   EXPECT_NE(chart.y.label.find("mils pk-pk"), std::string::npos);
+}
+
+TEST(CriticalSpeedMapChart, BearingCurvesAsymptotesOfThePlottedModesAndOperatingRange) {
+  const Case c = parse_case(
+      "[case]\nname = \"m\"\nunits = \"US\"\n\n[[material]]\nname = \"steel\"\nE = 3e7\n"
+      "density = 0.283\n\n[[section]]\nlength = 10\nod = 2\n\n[[bearing]]\nnode = 1\n"
+      "k = 2e5\n\n[[bearing]]\nnode = 2\nk = 2e5\n\n[sweep]\nfrom = 1000\nto = 3000\n"
+      "points = 3\n\n[operating]\nfrom = 1500\nto = 2500\n",
+      "m.toml");
+  CriticalSpeedMap map;
+  const double k = c.units.stiffness();  // lbf/in -> N/m
+  map.stiffness = {1e4 * k, 1e6 * k};
+  map.spin_speeds = {{10.0, 20.0, 30.0}, {40.0, 50.0, 60.0}};
+  map.rigid_bearing_speeds = {45.0, 55.0, 65.0};
+  map.free_free_speeds = {35.0, 70.0, 90.0};
+  const plot::XYChart chart = critical_speed_map_chart(c, map);
+  // 3 modes, 3 rigid asymptotes, 1 free-free (mode 3's; modes 1 and 2 go to zero speed), then
+  // kxx and kyy of each of the two bearings.
+  ASSERT_EQ(chart.series.size(), 3u + 3u + 1u + 4u);
+  EXPECT_NEAR(chart.series[0].x[1], 1e6, 1e-6);  // back in lbf/in
+  EXPECT_NEAR(chart.series[6].y[0], rad_per_s_to_rpm(35.0), 1e-9);
+  const plot::Series& kxx = chart.series[7];
+  EXPECT_EQ(kxx.y, (std::vector<double>{1000.0, 2000.0, 3000.0}));
+  for (double x : kxx.x) EXPECT_NEAR(x, 2e5, 1e-6);
+  ASSERT_EQ(chart.y_bands.size(), 1u);
+  EXPECT_EQ(chart.y_bands[0].from, 1500.0);
+  EXPECT_EQ(chart.y_bands[0].to, 2500.0);
 }
 
 }  // namespace
