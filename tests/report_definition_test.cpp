@@ -124,3 +124,25 @@ TEST(ReportDefinition, MissingCaseIsReportedWhereItIsNamed) {
 
 }  // namespace
 }  // namespace rotor::report
+
+namespace rotor::report {
+namespace {
+
+// The figure kinds are one type each (FigureBody): a critical_speed_map figure reads its own keys,
+// `bearings` among them, into its own type; a key of another kind is unknown to it.
+TEST(ReportDefinition, CriticalSpeedMapReadsTheBearingsOverlayKey) {
+  const std::string figure =
+      "[[section]]\ntitle = \"S\"\n[[section.figure]]\nkind = \"critical_speed_map\"\n"
+      "case = \"c\"\nstiffness = { from = 1e3, to = 1e8, points = 5 }\ncaption = \"M\"\n";
+  const ReportDefinition d =
+      load_report_definition(write_definition("map.toml", kHeader + figure + "bearings = true\n"));
+  const FigureSpec& f = std::get<FigureSpec>(d.sections.at(0).items.at(0));
+  const auto* map = std::get_if<CriticalSpeedMapFigure>(&f.body);
+  ASSERT_NE(map, nullptr);
+  EXPECT_TRUE(map->bearings);
+  EXPECT_EQ(map->stiffness.points, 5u);
+  EXPECT_NE(error_of("map2.toml", kHeader + figure + "phase = true\n"), "");
+}
+
+}  // namespace
+}  // namespace rotor::report

@@ -46,13 +46,19 @@ plot::XYChart critical_speed_map_chart(const Case& c, const CriticalSpeedMap& ma
         chart.series.push_back(std::move(s));
       }
   }
+  add_bearing_stiffness_curves(c, static_cast<int>(modes), chart);
+  return chart;
+}
+
+void add_bearing_stiffness_curves(const Case& c, int first_colour, plot::XYChart& chart) {
+  const double to_case = 1.0 / c.units.stiffness();
   for (std::size_t b = 0; b < c.rotor.bearings.size(); ++b) {
     const Bearing& bearing = c.rotor.bearings[b];
     if (bearing.rigid || c.sweep_rpm.empty()) continue;
     plot::Series kxx, kyy;
     kxx.label = markup(fmt::format("{} kxx", bearing.name));
     kyy.label = markup(fmt::format("{} kyy", bearing.name));
-    kxx.colour = kyy.colour = static_cast<int>(modes + b);
+    kxx.colour = kyy.colour = first_colour + static_cast<int>(b);
     kyy.dash = {5.0, 2.5};
     for (double rpm : c.sweep_rpm) {
       const BearingCoefficients k = bearing.at(rpm_to_rad_per_s(rpm));
@@ -65,7 +71,6 @@ plot::XYChart critical_speed_map_chart(const Case& c, const CriticalSpeedMap& ma
     chart.series.push_back(std::move(kyy));
   }
   if (c.operating) chart.y_bands.push_back({c.operating->from_rpm, c.operating->to_rpm, 6, 0.85});
-  return chart;
 }
 
 }  // namespace rotor::figures

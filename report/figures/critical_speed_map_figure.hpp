@@ -15,4 +15,8 @@ namespace rotor::figures {
 // in the bearing's own colour after the modes'; c.operating shaded grey across the map.
 plot::XYChart critical_speed_map_chart(const Case& c, const CriticalSpeedMap& map);
 
+// The bearing curves and operating range of critical_speed_map_chart added to `chart` (a map in
+// the case's stiffness unit and rpm); `first_colour` is the first bearing's palette index.
+void add_bearing_stiffness_curves(const Case& c, int first_colour, plot::XYChart& chart);
+
 }  // namespace rotor::figures

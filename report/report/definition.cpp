@@ -251,7 +251,7 @@ Keys kind_keys(const ResponseFigure&) {
 Keys kind_keys(const OrbitsFigure&) { return with_variant({"speed", "nodes"}); }
 Keys kind_keys(const ModeShapesFigure&) { return {"shape", "columns"}; }
 Keys kind_keys(const CriticalSpeedMapFigure&) {
-  return with_variant({"stiffness", "modes", "points", "x_label", "y_label"});
+  return with_variant({"stiffness", "modes", "points", "x_label", "y_label", "bearings"});
 }
 Keys kind_keys(const ParameterFigure&) {
   return {"series", "points", "x_label", "y_label", "log_x", "log_y", "x_range", "y_range"};
@@ -376,6 +376,7 @@ void read_body(CriticalSpeedMapFigure& f, TableReader& r, const std::string& whe
   if (f.stiffness.from_rpm <= 0.0) r.fail("stiffness", "from must be > 0");
   f.modes = small_integer(r, "modes", 1, 12, 3);
   f.points = read_points(r);
+  f.bearings = r.optional_bool("bearings").value_or(false);
 }
 
 void read_body(ParameterFigure& f, TableReader& r, const std::string& where) {

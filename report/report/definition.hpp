@@ -125,6 +125,7 @@ struct CriticalSpeedMapFigure {
   int modes = 3;
   std::vector<PointSet> points;
   std::string x_label, y_label;
+  bool bearings = false;  // the case's bearings' kxx, kyy over its sweep, operating range shaded
 };
 
 // A critical speed of several cases against a parameter of the author's.

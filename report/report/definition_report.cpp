@@ -9,6 +9,7 @@
 
 #include "figures/bearing_figure.hpp"
 #include "figures/campbell_chart.hpp"
+#include "figures/critical_speed_map_figure.hpp"
 #include "figures/labels.hpp"
 #include "figures/orbit_figure.hpp"
 #include "figures/response_chart.hpp"
@@ -198,6 +199,7 @@ Built build_body(const CriticalSpeedMapFigure& f, Evaluator& ev, const figures::
   asymptote(map.rigid_bearing_speeds, "rigid supports / free-free (asymptotes)");
   asymptote(map.free_free_speeds, "");
   for (const PointSet& p : f.points) chart.series.push_back(point_series(p));
+  if (f.bearings) figures::add_bearing_stiffness_curves(c, f.modes, chart);
   return {chart, ""};
 }
 
