@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "figures/bearing_figure.hpp"
 #include "figures/campbell_chart.hpp"
+#include "figures/critical_speed_map_figure.hpp"
 #include "figures/labels.hpp"
 #include "figures/orbit_figure.hpp"
+#include "figures/probe_response_figure.hpp"
 #include "figures/response_chart.hpp"
 #include "figures/rotor_drawing.hpp"
 #include "figures/shape_figure.hpp"
@@ -103,28 +107,82 @@ std::vector<StandardFigure> standard_figures(const Case& c, const CaseResults& r
         StandardFigure f;
         f.kind = StandardFigure::Kind::kOrbits;
         f.file.stem = fmt::format("orbits-peak{}", index);
+        // The station of the largest peak of this mode: the orbits' reason to be drawn.
+        std::size_t peak_node = 0;
+        double largest = -1.0;
+        for (const ResponsePeak& p : results.peaks)
+          if (std::abs(p.spin_speed - at.peak_speed) <= 0.01 * at.peak_speed &&
+              (p.unbounded ? 1e300 : p.major) > largest) {
+            largest = p.unbounded ? 1e300 : p.major;
+            peak_node = p.node;
+          }
+        const std::vector<std::size_t> stations = orbit_stations(c, peak_node);
         // Square panels, at most four a row; the height follows from the rows (panel, its
         // title, and the scale bar under the grid).
-        const std::size_t nodes = c.rotor.node_count();
+        const std::size_t nodes = stations.size();
         const std::size_t columns = std::min<std::size_t>(nodes, 4);
         const std::size_t rows = (nodes + columns - 1) / columns;
         const double panel_px = 0.95 * f.file.size.width_px / static_cast<double>(columns);
         f.file.size.height_px = static_cast<int>(
             std::min(1600.0, static_cast<double>(rows) * (panel_px + 40.0) + 70.0));
-        std::vector<std::size_t> all;
-        for (std::size_t n = 0; n < nodes; ++n) all.push_back(n);
-        plot::OrbitGrid grid = orbit_grid(c, at.displacements, all);
+        plot::OrbitGrid grid = orbit_grid(c, at.displacements, stations, true);
         grid.columns = static_cast<int>(columns);
         f.file.figure = std::move(grid);
         f.caption = fmt::format(
-            "Whirl orbits at every node at the response peak near {:.0f} rpm{}, to one scale; "
+            "Whirl orbits at the probes', bearings' and disks' nodes at the response peak near "
+            "{:.0f} rpm{}, in {}, each panel to its own scale (its half-width in its corner); "
             "the dot is the position at t = 0, the arrow the direction of travel.",
             rad_per_s_to_rpm(at.peak_speed),
-            at.unbounded ? " (just below the undamped resonance)" : "");
+            at.unbounded ? " (just below the undamped resonance)" : "",
+            vibration_unit(c.units).name);
         out.push_back(std::move(f));
       }
     }
   }
+  if (!c.one_mass && !c.probes.empty()) {
+    // The case's own unbalance (when it has one and a sweep), then each unbalance case.
+    const auto add = [&](const std::string& name, const UnbalanceResponse& r,
+                         const std::vector<ResponsePeak>& peaks,
+                         const std::vector<SeparationMargin>& margins, std::string stem) {
+      if (r.spin_speeds.empty()) return;
+      StandardFigure f;
+      f.kind = StandardFigure::Kind::kProbeResponse;
+      f.file.stem = std::move(stem);
+      f.file.size.height_px = 640;
+      f.file.figure = probe_response_chart(c, r, peaks, margins, results.checks, name);
+      f.caption = fmt::format(
+          "Unbalance response at the probes{}: amplitude peak to peak in {} along each probe's "
+          "direction and its phase lag{}.",
+          name.empty() ? " (the case's own unbalances)"
+                       : fmt::format(" for the unbalance case '{}'", name),
+          vibration_unit(c.units).name,
+          c.operating ? "; operating range shaded grey, the separation margin each response "
+                        "peak requires (API 684) shaded orange beside it, the vibration limit "
+                        "A_vl dashed across the operating range"
+                      : "");
+      out.push_back(std::move(f));
+    };
+    if (!c.rotor.unbalances.empty())
+      add("", results.response, results.peaks, results.peak_margins, "probes");
+    for (std::size_t i = 0; i < results.unbalance_cases.size(); ++i) {
+      const UnbalanceCaseResult& u = results.unbalance_cases[i];
+      add(u.name, u.response, u.peaks, {}, fmt::format("probes-case{}", i + 1));
+    }
+  }
+  if (!c.one_mass && !c.sweep_rpm.empty())
+    for (std::size_t b = 0; b < c.rotor.bearings.size(); ++b) {
+      if (!c.rotor.bearings[b].is_tabulated()) continue;
+      StandardFigure f;
+      f.kind = StandardFigure::Kind::kBearingCoefficients;
+      f.file.stem = fmt::format("bearing{}", b + 1);
+      f.file.size.height_px = 640;
+      f.file.figure = bearing_coefficient_chart(c, b, c.sweep_rpm);
+      f.caption = fmt::format(
+          "Coefficients of bearing '{}' (node {}) over the sweep, as the analyses interpolate "
+          "its table: stiffness above, damping below; direct terms solid, cross-coupled dashed.",
+          c.rotor.bearings[b].name, c.rotor.bearings[b].node + 1);
+      out.push_back(std::move(f));
+    }
   if (results.critical_speeds && !results.critical_speeds->spin_speeds.empty()) {
     const std::vector<double>& speeds = results.critical_speeds->spin_speeds;
     const std::vector<DeflectedShape>& shapes = results.critical_shapes;
@@ -168,7 +226,8 @@ std::vector<StandardFigure> standard_figures(const Case& c, const CaseResults& r
     const int columns = panels.size() > 3 ? 2 : 1;
     const std::size_t rows = (panels.size() + columns - 1) / columns;
     f.file.size.height_px = static_cast<int>(std::min<std::size_t>(120 + 250 * rows, 1600));
-    f.file.figure = shape_panels(c, panels, columns);
+    f.file.figure =
+        shape_panels(c, panels, columns, coupled ? "x, y / max(|x|, |y|)" : "x / max |x|");
     f.caption =
         coupled ? "Mode shapes of the undamped critical speeds on anisotropic bearings (coupled "
                   "x–y analysis, whirl forward or backward with its signed ellipticity): x "
@@ -181,6 +240,21 @@ std::vector<StandardFigure> standard_figures(const Case& c, const CaseResults& r
                       choice == BearingStiffnessChoice::kXX   ? "their kxx"
                       : choice == BearingStiffnessChoice::kYY ? "their kyy"
                                                               : "their mean direct stiffness");
+    out.push_back(std::move(f));
+  }
+  if (results.critical_speed_map && !c.one_mass) {
+    StandardFigure f;
+    f.kind = StandardFigure::Kind::kCriticalSpeedMap;
+    f.file.stem = "critical-speed-map";
+    f.file.size.height_px = 640;
+    f.file.figure = critical_speed_map_chart(c, *results.critical_speed_map);
+    f.caption = fmt::format(
+        "Undamped critical speed map: the critical speeds against an isotropic support "
+        "stiffness at every bearing, with the rigid-support and free-free asymptotes, and each "
+        "bearing's kxx (solid) and kyy (dashed) against speed{}: where a bearing curve meets a "
+        "mode's curve lies that mode's critical speed on the real bearings{}.",
+        c.sweep_rpm.empty() ? " (none: the case has no [sweep])" : " over the sweep",
+        c.operating ? "; operating range shaded" : "");
     out.push_back(std::move(f));
   }
   if (!results.campbell.points.empty()) {

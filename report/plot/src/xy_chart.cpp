@@ -281,6 +281,28 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
   }
 
   const PlotFrame& up = layout.upper;
+  const auto shade = [&](const PlotFrame& f) {
+    for (const XBand& b : chart.bands) {
+      const double a = f.to_canvas(b.from, f.y.from_unit(0.5)).x;
+      const double z = f.to_canvas(b.to, f.y.from_unit(0.5)).x;
+      const double lo = std::max(f.area.x, std::min(a, z));
+      const double hi = std::min(f.area.right(), std::max(a, z));
+      if (!(hi > lo)) continue;  // outside the axis, or not placeable (NaN)
+      canvas.fill_rect({lo, f.area.y, hi - lo, f.area.height},
+                       kTheme.series_colour(b.colour).tint(b.tint));
+    }
+  };
+  shade(up);
+  if (layout.lower) shade(*layout.lower);
+  for (const XBand& b : chart.y_bands) {
+    const double a = up.to_canvas(up.x.from_unit(0.5), b.from).y;
+    const double z = up.to_canvas(up.x.from_unit(0.5), b.to).y;
+    const double lo = std::max(up.area.y, std::min(a, z));
+    const double hi = std::min(up.area.bottom(), std::max(a, z));
+    if (!(hi > lo)) continue;
+    canvas.fill_rect({up.area.x, lo, up.area.width, hi - lo},
+                     kTheme.series_colour(b.colour).tint(b.tint));
+  }
   draw_grid(canvas, up);
   if (layout.lower) draw_grid(canvas, *layout.lower);
 
