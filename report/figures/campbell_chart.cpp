@@ -65,7 +65,7 @@ plot::XYChart campbell_chart(const CampbellDiagram& diagram) {
       s.marker = forward ? plot::MarkerShape::kCircle : plot::MarkerShape::kSquare;
       for (const DampedModes& p : diagram.points)
         for (const DampedMode& mode : p.modes)
-          if (class_of(mode.log_decrement) == k && (mode.whirl > 0) == forward) {
+          if (class_of(mode.log_decrement) == k && (mode.whirl == Whirl::kForward) == forward) {
             s.x.push_back(rad_per_s_to_rpm(p.spin_speed));
             s.y.push_back(rad_per_s_to_rpm(mode.whirl_frequency));
           }
