@@ -29,6 +29,7 @@ add_library(rotor_report STATIC
   figures/standard_figures.cpp
   report/markdown.cpp
   report/render.cpp
+  report/template_keys.cpp
   report/common_sections.cpp
   report/definition.cpp
   report/definition_report.cpp

@@ -1,10 +1,12 @@
 #include "report/render.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <stdexcept>
 
 #include "report/markdown.hpp"
+#include "report/template_keys.hpp"
 #include "report/templates.hpp"
 #include "rotor/plot/control_characters.hpp"
 
@@ -28,19 +30,38 @@ const std::string& template_text(std::string_view name) {
 
 // Every template under partials/ as a mustache partial named by its file name with '.' -> '_'
 // ("partials/figure.html" -> {{> figure_html}}).
+const std::vector<std::pair<std::string, std::string>>& partial_templates() {
+  static const std::vector<std::pair<std::string, std::string>> partials = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [name, text] : embedded_templates()) {
+      if (!name.starts_with("partials/")) continue;
+      std::string key = name.substr(9);
+      for (char& c : key)
+        if (c == '.' || c == '/') c = '_';
+      out.emplace_back(std::move(key), text);
+    }
+    return out;
+  }();
+  return partials;
+}
+
 void add_partials(data& d) {
-  for (const auto& [name, text] : embedded_templates()) {
-    if (!name.starts_with("partials/")) continue;
-    std::string key = name.substr(9);
-    for (char& c : key)
-      if (c == '.' || c == '/') c = '_';
+  for (const auto& [key, text] : partial_templates()) {
     const std::string* body = &text;
     d.set(key, partial([body] { return *body; }));
   }
 }
 
 std::string render_template(std::string_view name, const data& d, Format format) {
-  mustache m(template_text(name));
+  const std::string& text = template_text(name);
+  // A key the data lacks renders as nothing or as false, silently (the has_operating bug of
+  // issue #16): refuse it, so every report a test renders checks its templates' keys.
+  if (const std::vector<std::string> unknown =
+          unresolved_template_keys(text, d, partial_templates());
+      !unknown.empty())
+    throw std::logic_error(fmt::format("report template '{}' uses keys its data lack: {}", name,
+                                       fmt::join(unknown, ", ")));
+  mustache m(text);
   if (!m.is_valid())
     throw std::logic_error(fmt::format("report template '{}': {}", name, m.error_message()));
   if (format == Format::kMarkdown)
