@@ -34,6 +34,8 @@ add_library(rotor_report STATIC
   report/definition.cpp
   report/definition_report.cpp
   report/design_report.cpp
+  report/mode_peaks.cpp
+  report/verdict_summary.cpp
   ${rotor_templates_cpp})
 add_library(rotor::report ALIAS rotor_report)
 target_include_directories(rotor_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

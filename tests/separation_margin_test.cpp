@@ -109,5 +109,25 @@ TEST(SeparationMargin, PositionAndVerdict) {
   EXPECT_TRUE(separation_margin(1100.0, band, range).passes);
 }
 
+// Two peaks closer than their half-power bands: between the lower peak (near 100) and the
+// higher one (near 104) the response never falls to the lower peak / sqrt(2), it rises above it:
+// kMerged, not kOutsideSweep (the sweep covers both sides), and the margin's AF is unknown.
+TEST(HalfPowerBand, MergedWhenAHigherPeakRisesBeforeTheHalfPowerPoint) {
+  const NodeDisplacementFunction f = [](double s, std::size_t, std::complex<double>* x,
+                                        std::complex<double>* y) {
+    const double a = (s - 100.0) / 2.0, b = (s - 104.0) / 2.0;
+    *x = 1.0 / (1.0 + a * a) + 1.2 / (1.0 + b * b);
+    *y = std::complex<double>(0.0, -1.0) * *x;
+    return SolveStatus::kOk;
+  };
+  const UnbalanceResponse r = sweep(f, 80.0, 130.0, 201);
+  const std::vector<ResponsePeak> peaks = response_peaks(f, false, r, 0);
+  ASSERT_EQ(peaks.size(), 2u);
+  const HalfPowerBand band = half_power_band(f, r, peaks[0]);
+  EXPECT_EQ(band.status, HalfPowerBand::Status::kMerged);
+  const SeparationMargin sm = separation_margin(peaks[0].spin_speed, band, {200.0, 300.0});
+  EXPECT_FALSE(sm.amplification_known);
+}
+
 }  // namespace
 }  // namespace rotor

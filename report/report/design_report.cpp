@@ -8,7 +8,9 @@
 #include "figures/labels.hpp"
 #include "figures/standard_figures.hpp"
 #include "report/common_sections.hpp"
+#include "report/mode_peaks.hpp"
 #include "report/render.hpp"
+#include "report/verdict_summary.hpp"
 #include "rotor/analysis/separation_margin.hpp"
 #include "rotor/conventions.hpp"
 #include "rotor/io/result_files.hpp"
@@ -124,18 +126,32 @@ Table unbalance_table(const Case& c) {
   return t;
 }
 
+// One row per mode (mode_peaks.hpp): the station where the mode's peak is largest, its speed, the
+// half-power band there and the API 684 margin; the other stations' peaks of the mode are in
+// summary.json.
 Table peak_table(const Case& c, const CaseResults& r) {
   Table t;
   t.id = "peak-table";  // the section is "peaks"; HTML ids are unique
-  t.caption = "Response peaks: amplification factor (half-power bandwidth) and separation margin";
-  t.header = {"Node",     "Peak (rpm)",      fmt::format("Major ({})", c.units.length_name()),
-              "N1 (rpm)", "N2 (rpm)",        "AF",
-              "SM (%)",   "Required SM (%)", "API 684"};
-  for (std::size_t i = 0; i < r.peaks.size(); ++i) {
+  t.caption =
+      "Response peaks, one per mode: amplification factor (half-power bandwidth) and separation "
+      "margin at the station of the largest peak";
+  t.header = {"Mode",
+              "Station",
+              "Peak (rpm)",
+              fmt::format("Major ({})", c.units.length_name()),
+              "N1 (rpm)",
+              "N2 (rpm)",
+              "AF",
+              "SM (%)",
+              "Required SM (%)",
+              "API 684"};
+  const std::vector<ModePeak> modes = mode_peaks(r.peaks);
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    const std::size_t i = modes[m].peak;
     const ResponsePeak& p = r.peaks[i];
     const HalfPowerBand& band = r.peak_bands[i];
     std::vector<TableCell> row = {
-        number_cell(fmt::format("{}", p.node + 1)),
+        number_cell(fmt::format("{}", m + 1)), number_cell(fmt::format("{}", p.node + 1)),
         number_cell(fmt::format("{:.0f}", rad_per_s_to_rpm(p.spin_speed))),
         number_cell(p.unbounded ? "unbounded" : number_text(p.major / c.units.length, 4))};
     const bool found = band.status == HalfPowerBand::Status::kFound;
@@ -145,7 +161,7 @@ Table peak_table(const Case& c, const CaseResults& r) {
         number_cell(found ? fmt::format("{:.0f}", rad_per_s_to_rpm(band.upper_speed)) : "–"));
     row.push_back(number_cell(band.status == HalfPowerBand::Status::kUnbounded ? "∞"
                               : found ? number_text(band.amplification_factor, 3)
-                                      : "not in sweep"));
+                                      : std::string(half_power_status_text(band.status))));
     if (!r.peak_margins.empty()) {
       const SeparationMargin& sm = r.peak_margins[i];
       row.push_back(number_cell(fmt::format("{:.1f}", sm.margin_percent)));
@@ -164,6 +180,10 @@ Table peak_table(const Case& c, const CaseResults& r) {
     }
     t.rows.push_back(std::move(row));
   }
+  t.note =
+      "A mode is the peaks of every station within 1 % in speed; each station's own peak, band "
+      "and margin are in summary.json. “not in sweep”: the sweep ends before the response "
+      "falls to peak/√2; “merged peaks”: another mode's peak rises first.";
   return t;
 }
 
@@ -179,6 +199,9 @@ BuiltReport build_design_report(const Case& c,
   doc.facts.push_back({"Program", fmt::format("rotor {}", program_version())});
   const std::string file = std::filesystem::path(c.path).filename().string();
   doc.facts.push_back({"Case file", fmt::format("{} ({})", file, case_file_hash)});
+
+  // Verdicts first (issue #16): what an engineer signing the report reads before anything else.
+  doc.sections.push_back(verdict_summary_section(c, results));
 
   std::vector<figures::StandardFigure> standard = figures::standard_figures(c, results);
   const auto blocks_of = [&](figures::StandardFigure::Kind kind) {

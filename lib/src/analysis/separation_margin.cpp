@@ -17,12 +17,15 @@ double major_at(const NodeDisplacementFunction& displacement, double speed, std:
 
 // Walks the grid from `start` by `step` (+1 or -1) to the first point below `level`, then
 // bisects between it and its predecessor. Returns NaN when no such point exists in the sweep
-// or the response rises above the peak first (another mode's peak).
+// (`*merged` false) or the response rises above the peak or meets a singular speed first
+// (another mode's peak; `*merged` true).
 double crossing(const NodeDisplacementFunction& displacement,
                 const UnbalanceResponse& r,
                 const ResponsePeak& peak,
                 double level,
-                int step) {
+                int step,
+                bool* merged) {
+  *merged = false;
   // The grid point just on this side of the refined peak.
   const auto& s = r.spin_speeds;
   std::ptrdiff_t k = std::lower_bound(s.begin(), s.end(), peak.spin_speed) - s.begin();
@@ -30,9 +33,12 @@ double crossing(const NodeDisplacementFunction& displacement,
   double inside = peak.spin_speed;
   for (; k >= 0 && k < static_cast<std::ptrdiff_t>(s.size()); k += step) {
     const auto index = static_cast<std::size_t>(k);
-    if (r.status[index] == SolveStatus::kSingular) return std::nan("");
-    const double value = r.orbit(index, peak.node).major;
-    if (value > peak.major * (1.0 + 1e-9)) return std::nan("");
+    const double value =
+        r.status[index] == SolveStatus::kSingular ? 0.0 : r.orbit(index, peak.node).major;
+    if (r.status[index] == SolveStatus::kSingular || value > peak.major * (1.0 + 1e-9)) {
+      *merged = true;
+      return std::nan("");
+    }
     if (value < level) {
       double a = inside, b = s[index];  // major(a) >= level > major(b)
       while (std::abs(b - a) > 1e-10 * peak.spin_speed) {
@@ -58,8 +64,10 @@ HalfPowerBand half_power_band(const NodeDisplacementFunction& displacement,
     return band;
   }
   const double level = peak.major / std::sqrt(2.0);
-  const double lower = crossing(displacement, response, peak, level, -1);
-  const double upper = crossing(displacement, response, peak, level, +1);
+  bool lower_merged = false, upper_merged = false;
+  const double lower = crossing(displacement, response, peak, level, -1, &lower_merged);
+  const double upper = crossing(displacement, response, peak, level, +1, &upper_merged);
+  if (lower_merged || upper_merged) band.status = HalfPowerBand::Status::kMerged;
   if (std::isnan(lower) || std::isnan(upper) || upper <= lower) return band;
   band.status = HalfPowerBand::Status::kFound;
   band.lower_speed = lower;
@@ -91,7 +99,8 @@ SeparationMargin separation_margin(double peak_speed,
         -100.0 * std::min(peak_speed - operating.min_speed, operating.max_speed - peak_speed) /
         operating.max_speed;
   }
-  sm.amplification_known = band.status != HalfPowerBand::Status::kOutsideSweep;
+  sm.amplification_known = band.status == HalfPowerBand::Status::kFound ||
+                           band.status == HalfPowerBand::Status::kUnbounded;
   if (!sm.amplification_known) return sm;
   const double af = band.amplification_factor;
   sm.critically_damped = af < 2.5;

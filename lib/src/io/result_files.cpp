@@ -75,6 +75,7 @@ nlohmann::ordered_json half_power_json(const HalfPowerBand& band) {
   const bool found = band.status == HalfPowerBand::Status::kFound;
   j["status"] = found                                              ? "found"
                 : band.status == HalfPowerBand::Status::kUnbounded ? "unbounded"
+                : band.status == HalfPowerBand::Status::kMerged    ? "merged"
                                                                    : "outside_sweep";
   j["lower_rpm"] = found ? nlohmann::ordered_json(rad_per_s_to_rpm(band.lower_speed)) : nullptr;
   j["upper_rpm"] = found ? nlohmann::ordered_json(rad_per_s_to_rpm(band.upper_speed)) : nullptr;

@@ -13,10 +13,12 @@ namespace rotor {
 // AF = Nc / (N2 - N1) (API 684, "half-power bandwidth method"; for a single lightly damped mode
 // AF = 1 / (2 zeta), the quality factor Q).
 struct HalfPowerBand {
-  // kFound; kUnbounded for an undamped resonance (AF infinite); kOutsideSweep when the response
-  // does not fall to peak / sqrt(2) inside the sweep on one side (another peak rises first, or
-  // the sweep ends), so AF cannot be read from this response.
-  enum class Status { kFound, kUnbounded, kOutsideSweep };
+  // kFound; kUnbounded for an undamped resonance (AF infinite); kOutsideSweep when the sweep
+  // ends on one side before the response falls to peak / sqrt(2); kMerged when on one side the
+  // response rises above the peak (or meets a singular speed, another mode's pole) before it
+  // falls to peak / sqrt(2): two modes' peaks merged, with no half-power point between them.
+  // Without kFound or kUnbounded, AF cannot be read from this response.
+  enum class Status { kFound, kUnbounded, kOutsideSweep, kMerged };
   Status status = Status::kOutsideSweep;
   double lower_speed = 0.0;  // N1 [rad/s]
   double upper_speed = 0.0;  // N2 [rad/s]

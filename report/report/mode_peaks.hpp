@@ -1,0 +1,25 @@
+#pragma once
+// The response peaks of a case grouped by mode: one mode is seen as a peak at every station, at
+// slightly different speeds and with different amplification factors (the half-power band of a
+// station near a node of the mode is narrow or wide by the shape alone). API 684 practice is one
+// verdict per mode, so the design report shows each mode once, read where the rotor moves most.
+#include <cstddef>
+#include <vector>
+
+#include "rotor/case_results.hpp"
+
+namespace rotor::report {
+
+struct ModePeak {
+  // Index into CaseResults::peaks (and peak_bands, peak_margins) of the peak with the largest
+  // major semi-axis among this mode's (an unbounded one first): its station, speed, AF, margin.
+  std::size_t peak = 0;
+  std::vector<std::size_t> members;  // every peak of this mode, ascending index
+};
+
+// The modes of `peaks`, ascending in speed: peaks whose speeds lie within 1 % of each other (the
+// clustering of distinct_peak_speeds, case_results.hpp, which the orbits at the peaks use too)
+// are one mode.
+std::vector<ModePeak> mode_peaks(const std::vector<ResponsePeak>& peaks);
+
+}  // namespace rotor::report

@@ -1,0 +1,212 @@
+// The design report's verdict summary (report/report/verdict_summary.hpp) and per-mode peak
+// table on the API 684 example study, cases/examples/api-compressor.toml: every number of the
+// verdict table equals summary.json's (the result file written from the same CaseResults by
+// lib/src/io, a separate code path) to the printed precision, every pass/fail agrees with the
+// margins and checks there, and no sentence contradicts the table.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "figures/labels.hpp"
+#include "report/design_report.hpp"
+#include "report/render.hpp"
+#include "report/verdict_summary.hpp"
+#include "rotor/case_results.hpp"
+#include "rotor/io/case_file.hpp"
+#include "rotor/io/result_files.hpp"
+
+namespace rotor::report {
+namespace {
+
+using figures::number_text;
+using nlohmann::json;
+
+class CompressorDesignReport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Case c = load_case(std::string(ROTOR_CASES_DIR) + "/examples/api-compressor.toml");
+    const CaseResults r = run_case(c);
+    built_ = new BuiltReport(build_design_report(c, r, "0123456789abcdef"));
+    summary_ = new json(json::parse(summary_json(c, r)));
+    md_ = new std::string(render_markdown(built_->document));
+  }
+  static void TearDownTestSuite() {
+    delete built_;
+    delete summary_;
+    delete md_;
+  }
+  static const Table* table(const std::string& id) {
+    for (const ReportSection& s : built_->document.sections)
+      for (const Block& b : s.blocks)
+        if (b.kind == Block::Kind::kTable && b.table.id == id) return &b.table;
+    return nullptr;
+  }
+  // The rows of the verdict table whose check starts with `prefix`.
+  static std::vector<const std::vector<TableCell>*> rows(const std::string& prefix) {
+    std::vector<const std::vector<TableCell>*> out;
+    for (const auto& row : table(kVerdictTableId)->rows)
+      if (row[0].text.starts_with(prefix)) out.push_back(&row);
+    return out;
+  }
+  static BuiltReport* built_;
+  static json* summary_;
+  static std::string* md_;
+};
+BuiltReport* CompressorDesignReport::built_ = nullptr;
+json* CompressorDesignReport::summary_ = nullptr;
+std::string* CompressorDesignReport::md_ = nullptr;
+
+// Verdict table columns.
+enum { kCheck, kSpeed, kAf, kSm, kRequired, kValue, kLimit, kWorst, kVerdict };
+
+TEST_F(CompressorDesignReport, SummaryComesFirstWithMachineRangeAndModel) {
+  const ReportSection& first = built_->document.sections.front();
+  EXPECT_EQ(first.id, "summary");
+  ASSERT_NE(table(kVerdictTableId), nullptr);
+  const std::string& prose = first.blocks.front().markdown;
+  // The rotor mass is the static weight over g (summary.json static, an independent sum).
+  const double weight = std::hypot((*summary_)["static"]["weight"][0].get<double>(),
+                                   (*summary_)["static"]["weight"][1].get<double>());
+  EXPECT_NE(prose.find("rotor mass " + number_text(weight / 9.80665, 4)), std::string::npos)
+      << prose;
+  EXPECT_NE(prose.find("9000 to 12000 rpm"), std::string::npos);
+  EXPECT_NE(prose.find("trip speed 12600 rpm"), std::string::npos);
+  EXPECT_NE(prose.find("exact distributed-mass"), std::string::npos);
+  EXPECT_NE(prose.find("nodes 5 and 50"), std::string::npos);
+}
+
+// One row per mode: the peaks of summary.json clustered by speed (1 %), each read at its largest
+// station; speed, AF, SM, required SM and verdict as summary.json has them.
+TEST_F(CompressorDesignReport, ModeRowsAreTheLargestPeakOfEachModeInSummaryJson) {
+  std::vector<json> peaks((*summary_)["peaks"].begin(), (*summary_)["peaks"].end());
+  std::sort(peaks.begin(), peaks.end(), [](const json& a, const json& b) {
+    return a["speed_rpm"].get<double>() < b["speed_rpm"].get<double>();
+  });
+  std::vector<json> largest;
+  double start = -1.0;
+  for (const json& p : peaks) {
+    const double s = p["speed_rpm"].get<double>();
+    if (largest.empty() || s > start * 1.01) {
+      largest.push_back(p);
+      start = s;
+    } else if (p["major"].get<double>() > largest.back()["major"].get<double>()) {
+      largest.back() = p;
+    }
+  }
+  const auto mode_rows = rows("Mode ");
+  ASSERT_EQ(mode_rows.size(), largest.size());
+  ASSERT_GE(largest.size(), 1u);
+  for (std::size_t m = 0; m < largest.size(); ++m) {
+    SCOPED_TRACE(m);
+    const auto& row = *mode_rows[m];
+    const json& p = largest[m];
+    EXPECT_EQ(row[kSpeed].text, fmt::format("{:.0f}", p["speed_rpm"].get<double>()));
+    EXPECT_TRUE(row[kWorst].text.starts_with(fmt::format("node {} ", p["node"].get<int>())));
+    const json& hp = p["half_power"];
+    if (hp["status"] == "found") {
+      EXPECT_EQ(row[kAf].text, number_text(hp["amplification_factor"].get<double>(), 3));
+    }
+    const json& sm = p["separation_margin"];
+    EXPECT_EQ(row[kSm].text, fmt::format("{:.1f}", sm["margin_percent"].get<double>()));
+    const std::string verdict = sm["verdict"];
+    if (verdict == "unknown") {
+      EXPECT_TRUE(row[kVerdict].text.starts_with("unknown")) << row[kVerdict].text;
+      EXPECT_EQ(row[kVerdict].tone, "muted");
+    } else {
+      EXPECT_EQ(row[kVerdict].text, verdict);
+      if (!sm["critically_damped"].get<bool>()) {
+        EXPECT_EQ(row[kRequired].text, fmt::format("{:.1f}", sm["required_percent"].get<double>()));
+      }
+    }
+  }
+}
+
+TEST_F(CompressorDesignReport, ProbeAndClearanceRowsAreTheWorstOfSummaryJsonChecks) {
+  const json& checks = (*summary_)["checks"];
+  // Probes: the reading nearest its limit, in µm peak to peak (an SI case).
+  const json* worst = nullptr;
+  bool all_pass = true;
+  for (const json& p : checks["probes"]) {
+    all_pass = all_pass && p["status"] == "pass";
+    if (!worst || p["largest_peak_to_peak"].get<double>() / p["limit_peak_to_peak"].get<double>() >
+                      (*worst)["largest_peak_to_peak"].get<double>() /
+                          (*worst)["limit_peak_to_peak"].get<double>())
+      worst = &p;
+  }
+  ASSERT_NE(worst, nullptr);
+  const auto probe = rows("Probe amplitude");
+  ASSERT_EQ(probe.size(), 1u);
+  EXPECT_EQ((*probe[0])[kValue].text,
+            number_text((*worst)["largest_peak_to_peak"].get<double>() * 1e6, 3) + " µm");
+  EXPECT_EQ((*probe[0])[kLimit].text, "25.4 µm");  // API 617: 25.4 sqrt(12000/12000) µm
+  EXPECT_EQ((*probe[0])[kWorst].text,
+            fmt::format("{} at {}", (*worst)["unbalance_case"].get<std::string>(),
+                        (*worst)["probe"].get<std::string>()));
+  EXPECT_EQ((*probe[0])[kVerdict].text, all_pass ? "pass" : "fail");
+
+  const json* worst_clearance = nullptr;
+  all_pass = true;
+  for (const json& k : checks["clearances"]) {
+    all_pass = all_pass && k["status"] == "pass";
+    const auto ratio = [](const json& j) {
+      return j["largest"].get<double>() / j["allowed"].get<double>();
+    };
+    if (!worst_clearance || ratio(k) > ratio(*worst_clearance)) worst_clearance = &k;
+  }
+  ASSERT_NE(worst_clearance, nullptr);
+  const auto clearance = rows("Clearance: 75 %");
+  ASSERT_EQ(clearance.size(), 1u);
+  EXPECT_EQ((*clearance[0])[kValue].text,
+            number_text((*worst_clearance)["largest"].get<double>() * 1e6, 3) + " µm");
+  EXPECT_EQ((*clearance[0])[kLimit].text,
+            number_text((*worst_clearance)["allowed"].get<double>() * 1e6, 3) + " µm");
+  EXPECT_EQ((*clearance[0])[kVerdict].text, all_pass ? "pass" : "fail");
+  EXPECT_EQ(rows("Clearance, response scaled").size(), 1u);
+}
+
+TEST_F(CompressorDesignReport, StabilityAndLevelOneRowsAgreeWithSummaryJson) {
+  const json& stability = (*summary_)["stability"];
+  const json& point = stability["points"][0];
+  double lowest = 1e300;
+  for (const json& m : point["modes"]) lowest = std::min(lowest, m["log_decrement"].get<double>());
+  const auto damped = rows("Damped modes at 12000 rpm (MCS)");
+  ASSERT_EQ(damped.size(), 1u);
+  EXPECT_EQ((*damped[0])[kValue].text, "log dec " + number_text(lowest, 3));
+  EXPECT_EQ((*damped[0])[kVerdict].text, lowest > -1e-6 ? "pass" : "fail: unstable");
+
+  const json& level1 = stability["level1"];
+  const auto l1 = rows("Level I");
+  ASSERT_EQ(l1.size(), 1u);
+  EXPECT_EQ(
+      (*l1[0])[kValue].text,
+      "log dec at Q_A " + number_text(level1["log_decrement_at_anticipated"].get<double>(), 3));
+  EXPECT_EQ((*l1[0])[kWorst].text,
+            "Q0/Q_A = " + number_text(level1["threshold_ratio"].get<double>(), 3));
+  // This study's screening fails (summary.json: level_ii_required): it must not read as a pass.
+  ASSERT_EQ(level1["verdict"], "level_ii_required");
+  EXPECT_EQ((*l1[0])[kVerdict].text, "fail: Level II required");
+  EXPECT_EQ((*l1[0])[kVerdict].tone, "fail");
+}
+
+// No pass that is not one, and the closing sentence counts the table's failures.
+TEST_F(CompressorDesignReport, NoSentenceContradictsTheTable) {
+  const Table& t = *table(kVerdictTableId);
+  std::size_t fails = 0;
+  for (const auto& row : t.rows) {
+    EXPECT_EQ(row[kVerdict].tone == "pass", row[kVerdict].text == "pass") << row[kCheck].text;
+    if (row[kVerdict].tone == "fail") ++fails;
+  }
+  ASSERT_GT(fails, 0u);  // Level I at least
+  EXPECT_NE(md_->find(fmt::format("{} of {} checks fail", fails, t.rows.size())),
+            std::string::npos);
+  EXPECT_EQ(md_->find("checks pass."), std::string::npos);
+  EXPECT_EQ(md_->find("gives no operating speed range"), std::string::npos);
+  EXPECT_EQ(md_->find("No operating range is given"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotor::report
