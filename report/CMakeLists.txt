@@ -35,6 +35,7 @@ add_library(rotor_report STATIC
   report/definition_report.cpp
   report/design_report.cpp
   report/mode_peaks.cpp
+  report/analysis_sections.cpp
   report/verdict_summary.cpp
   ${rotor_templates_cpp})
 add_library(rotor::report ALIAS rotor_report)

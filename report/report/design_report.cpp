@@ -7,6 +7,7 @@
 
 #include "figures/labels.hpp"
 #include "figures/standard_figures.hpp"
+#include "report/analysis_sections.hpp"
 #include "report/common_sections.hpp"
 #include "report/mode_peaks.hpp"
 #include "report/render.hpp"
@@ -303,6 +304,9 @@ BuiltReport build_design_report(const Case& c,
     ReportSection section{"response",
                           "Unbalance response",
                           {prose_block(render_prose("prose/design_response.md", resp))}};
+    // An instability the analyses found is said beside the curves that run past its onset.
+    if (const std::string caveat = instability_caveat(c, results); !caveat.empty())
+      section.blocks.push_back(prose_block(caveat));
     for (Block& b : blocks_of(figures::StandardFigure::Kind::kResponse))
       section.blocks.push_back(std::move(b));
     doc.sections.push_back(std::move(section));
@@ -336,6 +340,7 @@ BuiltReport build_design_report(const Case& c,
     doc.sections.push_back({"campbell-diagram", "Campbell diagram", std::move(campbell)});
   }
 
+  append_analysis_sections(doc, c, results);
   append_reference_sections(doc, {{file, case_file_hash}});
   for (figures::StandardFigure& f : standard) out.figures.push_back(std::move(f.file));
   return out;

@@ -1,25 +1,31 @@
 #include "report/mode_peaks.hpp"
 
+#include <algorithm>
+#include <numeric>
+
 namespace rotor::report {
 
 std::vector<ModePeak> mode_peaks(const std::vector<ResponsePeak>& peaks) {
-  const std::vector<double> starts = distinct_peak_speeds(peaks);
-  std::vector<ModePeak> modes(starts.size());
-  for (std::size_t i = 0; i < peaks.size(); ++i) {
-    // The cluster is the last one starting at or below this peak's speed.
-    std::size_t k = 0;
-    while (k + 1 < starts.size() && starts[k + 1] <= peaks[i].spin_speed) ++k;
-    ModePeak& m = modes[k];
-    if (!m.members.empty()) {
-      const ResponsePeak& best = peaks[m.peak];
-      const ResponsePeak& p = peaks[i];
-      const bool larger = p.unbounded != best.unbounded ? p.unbounded : p.major > best.major;
-      if (larger) m.peak = i;
+  std::vector<std::size_t> order(peaks.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return peaks[a].spin_speed < peaks[b].spin_speed;
+  });
+  std::vector<ModePeak> modes;
+  double previous = 0.0;
+  for (const std::size_t i : order) {
+    const ResponsePeak& p = peaks[i];
+    if (modes.empty() || p.spin_speed > previous * 1.01) {
+      modes.push_back({i, {}});
     } else {
-      m.peak = i;
+      const ResponsePeak& best = peaks[modes.back().peak];
+      const bool larger = p.unbounded != best.unbounded ? p.unbounded : p.major > best.major;
+      if (larger) modes.back().peak = i;
     }
-    m.members.push_back(i);
+    modes.back().members.push_back(i);
+    previous = p.spin_speed;
   }
+  for (ModePeak& m : modes) std::sort(m.members.begin(), m.members.end());
   return modes;
 }
 

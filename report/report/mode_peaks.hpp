@@ -17,9 +17,13 @@ struct ModePeak {
   std::vector<std::size_t> members;  // every peak of this mode, ascending index
 };
 
-// The modes of `peaks`, ascending in speed: peaks whose speeds lie within 1 % of each other (the
-// clustering of distinct_peak_speeds, case_results.hpp, which the orbits at the peaks use too)
-// are one mode.
+// The modes of `peaks`, ascending in speed: sorted by speed, a peak within 1 % of the previous
+// one belongs to its mode (single linkage). A mode's peak moves by a few per cent from station
+// to station on damped, anisotropic bearings (the stations see the forward and backward parts of
+// a split pair in different proportions), more than the 1 % between a cluster's first and last
+// peak that distinct_peak_speeds (case_results.hpp) allows; peaks of two modes closer than that
+// lie inside one another's half-power band and are one hump of the response, not two modes the
+// response can tell apart.
 std::vector<ModePeak> mode_peaks(const std::vector<ResponsePeak>& peaks);
 
 }  // namespace rotor::report

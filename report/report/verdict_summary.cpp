@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "figures/labels.hpp"
+#include "report/analysis_sections.hpp"
 #include "report/mode_peaks.hpp"
 #include "report/render.hpp"
 #include "rotor/analysis/api_unbalance.hpp"
@@ -128,7 +129,7 @@ void add_stability_rows(const Case& c, const CaseResults& r, std::vector<Row>& r
     const bool mcs = c.operating && rpm == c.operating->to_rpm;
     row.check = fmt::format("Damped modes at {:g} rpm{}: stability", rpm, mcs ? " (MCS)" : "");
     row.speed = fmt::format("{:g}", rpm);
-    row.limit = "log dec > 0";
+    row.limit = "log dec above 0";
     const auto lowest = std::min_element(
         point.modes.begin(), point.modes.end(),
         [](const DampedMode& a, const DampedMode& b) { return a.log_decrement < b.log_decrement; });
@@ -250,7 +251,9 @@ Table verdict_table(const std::vector<Row>& rows) {
   }
   t.note =
       "Separation margins per API 684 (one row per mode: the station where the mode's peak is "
-      "largest); the amplitude limit A_vl = 25.4 √(12000/MCS) µm peak to peak, at most 25.4 µm, "
+      "largest); the damped modes' row is stability without the anticipated cross-coupling (the "
+      "Level I row adds it); the amplitude limit A_vl = 25.4 √(12000/MCS) µm peak to peak, at most "
+      "25.4 µm, "
       "over the operating range, and 75 % of the running clearance over the sweep, per API 617; "
       "the worst case is the unbalance case and place nearest its limit. A verdict other than "
       "pass or fail means the program cannot vouch for the number.";
@@ -282,27 +285,6 @@ std::string verdict_sentence(const std::vector<Row>& rows) {
     s = fmt::format("No check fails, but not every check passes.");
   if (!open_items.empty()) s += fmt::format(" Not decided: {}.", joined(open_items));
   return s;
-}
-
-std::string instability_sentences(const Case& c, const CaseResults& r) {
-  std::vector<std::string> parts;
-  for (const CampbellDiagram::InstabilityOnset& u : r.campbell.instabilities)
-    parts.push_back(fmt::format(
-        "Mode {} of the Campbell diagram is unstable (negative log decrement) from {:.0f} rpm, "
-        "whirling {} at {:.0f} rpm.",
-        u.mode + 1, rad_per_s_to_rpm(u.spin_speed), whirl_word(u.whirl),
-        rad_per_s_to_rpm(u.whirl_frequency)));
-  if (r.stability && c.stability)
-    for (std::size_t k = 0; k < r.stability->damped.size(); ++k)
-      for (std::size_t m = 0; m < r.stability->damped[k].modes.size(); ++m)
-        if (r.stability->damped[k].modes[m].unstable())
-          parts.push_back(
-              fmt::format("Damped mode {} at {:g} rpm is unstable (log dec {}).", m + 1,
-                          c.stability->speeds_rpm[k],
-                          number_text(r.stability->damped[k].modes[m].log_decrement, 3)));
-  std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : " ") + p;
-  return out;
 }
 
 std::string model_text(const Case& c) {
@@ -382,7 +364,7 @@ ReportSection verdict_summary_section(const Case& c, const CaseResults& r) {
                     : fmt::format("{} elements per section", c.analysis.fe.elements_per_section));
   d.set("has_verdicts", !rows.empty());
   d.set("verdict", verdict_sentence(rows));
-  const std::string unstable = instability_sentences(c, r);
+  const std::string unstable = instability_caveat(c, r);
   d.set("has_instabilities", !unstable.empty());
   d.set("instabilities", unstable);
   std::vector<std::string> sets;
