@@ -79,23 +79,23 @@ TEST_F(CompressorDesignReport, SummaryComesFirstWithMachineRangeAndModel) {
   EXPECT_NE(prose.find("nodes 5 and 50"), std::string::npos);
 }
 
-// One row per mode: the peaks of summary.json clustered by speed (1 %), each read at its largest
-// station; speed, AF, SM, required SM and verdict as summary.json has them.
+// One row per mode: the peaks of summary.json clustered by speed (1 % to the previous one), each
+// read at its largest station; speed, AF, SM, required SM and verdict as summary.json has them.
 TEST_F(CompressorDesignReport, ModeRowsAreTheLargestPeakOfEachModeInSummaryJson) {
   std::vector<json> peaks((*summary_)["peaks"].begin(), (*summary_)["peaks"].end());
   std::sort(peaks.begin(), peaks.end(), [](const json& a, const json& b) {
     return a["speed_rpm"].get<double>() < b["speed_rpm"].get<double>();
   });
   std::vector<json> largest;
-  double start = -1.0;
+  double previous = -1.0;
   for (const json& p : peaks) {
     const double s = p["speed_rpm"].get<double>();
-    if (largest.empty() || s > start * 1.01) {
+    if (largest.empty() || s > previous * 1.01) {
       largest.push_back(p);
-      start = s;
     } else if (p["major"].get<double>() > largest.back()["major"].get<double>()) {
       largest.back() = p;
     }
+    previous = s;
   }
   const auto mode_rows = rows("Mode ");
   ASSERT_EQ(mode_rows.size(), largest.size());
