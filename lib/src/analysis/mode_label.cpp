@@ -66,6 +66,9 @@ std::string ModeLabel::text() const {
   return "";
 }
 
+// The bending order counts the sign changes of w less the supports' straight-line motion, which
+// makes the header's "not at a bearing" hold on bearings that move a little: see the kBending
+// branch.
 ModeLabel label_mode(const Rotor& rotor, const DeflectedShape& shape) {
   ModeLabel label;
   if (shape.z.empty()) return label;
@@ -89,10 +92,28 @@ ModeLabel label_mode(const Rotor& rotor, const DeflectedShape& shape) {
     return label;
   }
   if (bearing_motion < kStillBearings) {
-    // A sign change at a still bearing (e.g. from a span into its overhang) is the support's
-    // doing, not a node of the bending mode.
+    // The nodes of a bending mode are the sign changes of its bending, w less the motion the
+    // supports give it: the straight line through the outermost bearings' displacements,
+    // extended over the overhangs. A sign change at a bearing (from a span into its neighbour or
+    // its overhang) is then the support's doing and not counted; an overhang that swings
+    // opposite to the span as a lever on a bearing that moves a little no longer changes sign
+    // away from it (issue #16: the first bending mode of an overhung rotor read "bending 3");
+    // a node inside an overhang (the second mode of Dunkerley's overhung disk) still counts.
+    const auto [first, last] = std::minmax_element(bearing_z.begin(), bearing_z.end());
+    const auto w_at = [&](double z) {
+      const auto nearest =
+          std::min_element(shape.z.begin(), shape.z.end(),
+                           [&](double a, double c) { return std::abs(a - z) < std::abs(c - z); });
+      return shape.x[static_cast<std::size_t>(nearest - shape.z.begin())].real();
+    };
+    const double z1 = *first, z2 = *last, w1 = w_at(z1), w2 = w_at(z2);
+    DeflectedShape bending = shape;
+    for (std::size_t i = 0; i < bending.z.size(); ++i) {
+      const double support = z2 > z1 ? w1 + (w2 - w1) * (bending.z[i] - z1) / (z2 - z1) : w1;
+      bending.x[i] -= support;
+    }
     int nodes = 0;
-    for (double z : crossings) {
+    for (double z : sign_changes(bending)) {
       const bool at_bearing = std::any_of(bearing_z.begin(), bearing_z.end(), [&](double zb) {
         return std::abs(z - zb) <= kBearingCrossing * length;
       });
