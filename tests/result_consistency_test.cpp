@@ -149,14 +149,34 @@ TEST_P(ResultConsistency, RunPlotAndReportAgree) {
   } else {
     EXPECT_TRUE(critical.empty());
   }
-  const auto peaks = table_rows(markdown, "| Node | Peak (rpm)");
-  const nlohmann::json& json_peaks = summary["peaks"];
+  // The peak table has one row per mode: summary.json's peaks sorted by speed, a peak within 1 %
+  // of the previous one in the same mode, each mode read at its largest peak.
+  const auto peaks = table_rows(markdown, "| Mode | Station | Peak (rpm)");
+  std::vector<nlohmann::json> sorted(summary["peaks"].begin(), summary["peaks"].end());
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+    return a["speed_rpm"].template get<double>() < b["speed_rpm"].template get<double>();
+  });
+  std::vector<nlohmann::json> json_peaks;
+  double previous = -1.0;
+  for (const nlohmann::json& p : sorted) {
+    const double speed = p["speed_rpm"].get<double>();
+    const auto size = [](const nlohmann::json& q) {
+      return q["unbounded"].get<bool>() ? 1e300 : q["major"].get<double>();
+    };
+    if (json_peaks.empty() || speed > previous * 1.01)
+      json_peaks.push_back(p);
+    else if (size(p) > size(json_peaks.back()))
+      json_peaks.back() = p;
+    previous = speed;
+  }
   ASSERT_EQ(peaks.size(), json_peaks.size());
   for (std::size_t i = 0; i < peaks.size(); ++i) {
-    const std::vector<std::string>& row = peaks[i];
+    std::vector<std::string> row = peaks[i];
+    ASSERT_EQ(row.size(), 10u);
+    EXPECT_EQ(row[0], std::to_string(i + 1));
+    row.erase(row.begin());  // the mode number; the rest as the per-station table had it
     const nlohmann::json& p = json_peaks[i];
     const std::string at = "peak " + std::to_string(i + 1);
-    ASSERT_EQ(row.size(), 9u);
     EXPECT_EQ(row[0], std::to_string(p["node"].get<int>())) << at;
     expect_printed(row[1], p["speed_rpm"].get<double>(), at + " speed");
     if (!p["major"].is_null()) expect_printed(row[2], p["major"].get<double>(), at + " major");
@@ -167,7 +187,10 @@ TEST_P(ResultConsistency, RunPlotAndReportAgree) {
       expect_printed(row[5], band["amplification_factor"].get<double>(), at + " AF");
     } else {
       EXPECT_EQ(row[3], "–") << at;
-      EXPECT_EQ(row[5], band["status"] == "unbounded" ? "∞" : "not in sweep") << at;
+      EXPECT_EQ(row[5], band["status"] == "unbounded" ? "∞"
+                        : band["status"] == "merged"  ? "merged peaks, no half-power points"
+                                                      : "not in sweep")
+          << at;
     }
     if (p.contains("separation_margin")) {
       const nlohmann::json& sm = p["separation_margin"];

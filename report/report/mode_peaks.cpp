@@ -19,7 +19,9 @@ std::vector<ModePeak> mode_peaks(const std::vector<ResponsePeak>& peaks) {
       modes.push_back({i, {}});
     } else {
       const ResponsePeak& best = peaks[modes.back().peak];
-      const bool larger = p.unbounded != best.unbounded ? p.unbounded : p.major > best.major;
+      // Two unbounded peaks have no comparable size (major is meaningless): keep the first.
+      const bool larger =
+          p.unbounded != best.unbounded ? p.unbounded : !p.unbounded && p.major > best.major;
       if (larger) modes.back().peak = i;
     }
     modes.back().members.push_back(i);

@@ -12,7 +12,8 @@ namespace rotor::report {
 
 struct ModePeak {
   // Index into CaseResults::peaks (and peak_bands, peak_margins) of the peak with the largest
-  // major semi-axis among this mode's (an unbounded one first): its station, speed, AF, margin.
+  // major semi-axis among this mode's (the first unbounded one, if any): its station, speed, AF,
+  // margin.
   std::size_t peak = 0;
   std::vector<std::size_t> members;  // every peak of this mode, ascending index
 };
