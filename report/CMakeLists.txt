@@ -32,10 +32,14 @@ add_library(rotor_report STATIC
   report/data_uri.cpp
   report/markdown.cpp
   report/render.cpp
+  report/template_keys.cpp
   report/common_sections.cpp
   report/definition.cpp
   report/definition_report.cpp
   report/design_report.cpp
+  report/mode_peaks.cpp
+  report/analysis_sections.cpp
+  report/verdict_summary.cpp
   ${rotor_templates_cpp})
 add_library(rotor::report ALIAS rotor_report)
 target_include_directories(rotor_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
