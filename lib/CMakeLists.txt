@@ -92,6 +92,21 @@ target_link_libraries(rotor_io
   PUBLIC rotor_core tomlplusplus::tomlplusplus
   PRIVATE nlohmann_json::nlohmann_json rotor_warnings)
 
+# Parameter studies: study files, designs, sampling, shards and their merge (docs/study.md).
+add_library(rotor_study STATIC
+  src/study/distribution.cpp
+  src/study/sobol.cpp
+  src/study/parameter_path.cpp
+  src/study/study_output.cpp
+  src/study/study_file.cpp
+  src/study/design.cpp
+  src/study/study_summary.cpp
+  src/study/study_run.cpp
+)
+add_library(rotor::study ALIAS rotor_study)
+target_compile_features(rotor_study PUBLIC cxx_std_20)
+target_link_libraries(rotor_study PUBLIC rotor_io PRIVATE OpenMP::OpenMP_CXX rotor_warnings)
+
 # The program version, from git describe when there is a checkout (no timestamps: reports are
 # reproducible), refreshed at every build (cmake/write_version.cmake).
 set(ROTOR_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/rotor/version.hpp)

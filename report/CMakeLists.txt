@@ -47,7 +47,8 @@ add_executable(rotor
   cli/progress.cpp
   cli/plot_command.cpp
   cli/report_command.cpp
+  cli/study_command.cpp
   cli/result_warnings.cpp
 )
-target_link_libraries(rotor PRIVATE rotor::io rotor::report CLI11::CLI11 fmt::fmt rotor_warnings)
+target_link_libraries(rotor PRIVATE rotor::io rotor::study rotor::report CLI11::CLI11 fmt::fmt rotor_warnings)
 target_compile_features(rotor PRIVATE cxx_std_20)

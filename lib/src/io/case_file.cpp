@@ -1,4 +1,5 @@
 #include "rotor/io/case_file.hpp"
+#include "rotor/io/case_table.hpp"
 
 #include <fmt/format.h>
 
@@ -702,7 +703,10 @@ void check_bearing_ranges(const toml::table& root, const std::string& file, cons
 }  // namespace
 
 Case parse_case(const std::string& text, const std::string& path) {
-  const toml::table root = parse_toml({path, text});
+  return parse_case_table(parse_toml({path, text}), path);
+}
+
+Case parse_case_table(const toml::table& root, const std::string& path) {
   for (auto&& [key, value] : root) {
     if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key.str()) != kTopLevelKeys.end())
       continue;

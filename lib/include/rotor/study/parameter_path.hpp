@@ -1,0 +1,40 @@
+#pragma once
+// Where a study parameter lives in its case file: a path into the case's TOML document, whose
+// value the parameter overrides before the case is read (and validated) by the case reader
+// itself (io/case_table.hpp), so a value a case file could not hold fails with the case's own
+// message.
+#include <toml++/toml.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rotor/io/input_error.hpp"
+
+namespace rotor::study {
+
+// Path grammar (docs/study.md): parts separated by '.'; a part is a key, `key[i]` (the i-th,
+// 1-based, table of the array of tables `key`: `section[3].od`), or, right after the key of an
+// array of tables, the `name` of one of its tables (`bearing.left.kxx`). The last part is the
+// key whose value is replaced; it may be absent from the case (a default value made explicit).
+struct PathPart {
+  std::string key;
+  std::optional<std::size_t> index;  // 1-based, as written
+};
+struct ParameterPath {
+  std::string text;  // as written in the study file
+  std::vector<PathPart> parts;
+};
+
+// Parses `text`; InputError at `where` when it is not a path.
+ParameterPath parse_parameter_path(const std::string& text, const SourceLocation& where);
+
+// Sets the value at `path` in `root` to `value` (an integer when the case holds an integer
+// there and `value` is integral). InputError at `where` when the path does not lead to a
+// number's place in this case (no such table, index beyond the array, no table of that name,
+// a table or string there).
+void apply_parameter(toml::table& root, const ParameterPath& path, double value,
+                     const SourceLocation& where);
+
+}  // namespace rotor::study
