@@ -1,6 +1,5 @@
 // `rotor study`: parameter studies and Monte Carlo over a case file (docs/study.md).
 #include <fmt/format.h>
-
 #include <unistd.h>
 
 #include <memory>
@@ -25,9 +24,8 @@ struct StudyOptions {
 
 int run_study(const StudyOptions& options) {
   const study::Study s = study::load_study(options.study_path);
-  const study::Shard shard = options.shard.empty()
-                                 ? study::Shard{}
-                                 : study::parse_shard(options.shard, {"--shard", 0, 0});
+  const study::Shard shard =
+      options.shard.empty() ? study::Shard{} : study::parse_shard(options.shard, {"--shard", 0, 0});
   const std::size_t begin = study::shard_begin(s.samples, shard);
   const std::size_t count = study::shard_begin(s.samples, {shard.index + 1, shard.count}) - begin;
   const auto progress = [&](std::size_t done) {

@@ -1,5 +1,4 @@
 #include "rotor/io/case_file.hpp"
-#include "rotor/io/case_table.hpp"
 
 #include <fmt/format.h>
 
@@ -13,6 +12,7 @@
 #include "rotor/conventions.hpp"
 #include "rotor/io/analysis_table.hpp"
 #include "rotor/io/api_tables.hpp"
+#include "rotor/io/case_table.hpp"
 #include "rotor/io/critical_speed_tables.hpp"
 #include "rotor/io/fluid_film_reader.hpp"
 #include "rotor/io/operating_table.hpp"

@@ -45,10 +45,10 @@ std::vector<double> unit_coordinates(const Study& study, std::uint64_t i) {
       break;
     case Design::kSobol:
       for (std::size_t k = 0; k < d; ++k) {
-        const auto shift = study.seed == 0
-                               ? std::uint32_t{0}
-                               : static_cast<std::uint32_t>(
-                                     counter_word(study.seed, ~std::uint64_t{0}, k) >> 32);
+        const auto shift =
+            study.seed == 0
+                ? std::uint32_t{0}
+                : static_cast<std::uint32_t>(counter_word(study.seed, ~std::uint64_t{0}, k) >> 32);
         u[k] = (static_cast<double>(sobol_coordinate(i + 1, k) ^ shift) + 0.5) * 0x1.0p-32;
       }
       break;

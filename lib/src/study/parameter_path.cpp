@@ -24,8 +24,8 @@ ParameterPath parse_parameter_path(const std::string& text, const SourceLocation
   while (true) {
     PathPart part;
     while (i < text.size() && is_key_char(text[i])) part.key += text[i++];
-    if (part.key.empty()) fail("expected a key (letters, digits, '_', '-') at character " +
-                               std::to_string(i + 1));
+    if (part.key.empty())
+      fail("expected a key (letters, digits, '_', '-') at character " + std::to_string(i + 1));
     if (i < text.size() && text[i] == '[') {
       ++i;
       std::size_t index = 0;
@@ -48,7 +48,9 @@ ParameterPath parse_parameter_path(const std::string& text, const SourceLocation
   return path;
 }
 
-void apply_parameter(toml::table& root, const ParameterPath& path, double value,
+void apply_parameter(toml::table& root,
+                     const ParameterPath& path,
+                     double value,
                      const SourceLocation& where) {
   const auto fail = [&](const std::string& why) {
     report_input_error(where, fmt::format("parameter path '{}': {}", path.text, why));

@@ -122,10 +122,14 @@ Study parse_study(const std::string& text, const std::string& path) {
   s.case_name = case_file;
   s.case_path = (std::filesystem::path(path).parent_path() / case_file).lexically_normal().string();
   const std::string design = r.optional_string("design").value_or("random");
-  if (design == "grid") s.design = Design::kGrid;
-  else if (design == "random") s.design = Design::kRandom;
-  else if (design == "latin_hypercube") s.design = Design::kLatinHypercube;
-  else if (design == "sobol") s.design = Design::kSobol;
+  if (design == "grid")
+    s.design = Design::kGrid;
+  else if (design == "random")
+    s.design = Design::kRandom;
+  else if (design == "latin_hypercube")
+    s.design = Design::kLatinHypercube;
+  else if (design == "sobol")
+    s.design = Design::kSobol;
   else
     r.fail("design", fmt::format("must be \"grid\", \"random\", \"latin_hypercube\" or \"sobol\", "
                                  "got \"{}\"",
@@ -161,8 +165,8 @@ Study parse_study(const std::string& text, const std::string& path) {
   std::set<std::string> paths;
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     TableReader p(*parameters[i], fmt::format("parameter[{}]", i + 1), path,
-                  {"path", "distribution", "values", "from", "to", "points", "low", "high",
-                   "mean", "sd", "mu", "sigma"});
+                  {"path", "distribution", "values", "from", "to", "points", "low", "high", "mean",
+                   "sd", "mu", "sigma"});
     Parameter parameter;
     parameter.where = p.location();
     const std::string text_path = p.string("path");
@@ -184,8 +188,8 @@ Study parse_study(const std::string& text, const std::string& path) {
       product *= static_cast<double>(p.distribution.values.size());
       s.samples *= p.distribution.values.size();
       if (product > static_cast<double>(kMaxStudySamples))
-        report_input_error({path, 0, 0}, fmt::format("the grid has more than {} combinations",
-                                                     kMaxStudySamples));
+        report_input_error({path, 0, 0},
+                           fmt::format("the grid has more than {} combinations", kMaxStudySamples));
     }
   }
 

@@ -54,11 +54,11 @@ StudyOutput parse_study_output(const std::string& text, const SourceLocation& wh
                                [&](const auto& entry) { return entry.first == quantity; });
   if (it == kQuantities.end()) {
     const std::string suggestion = closest_match(quantity, names);
-    report_input_error(where, fmt::format("unknown output '{}'{}; outputs are {}", text,
-                                          suggestion.empty()
-                                              ? std::string()
+    report_input_error(
+        where, fmt::format("unknown output '{}'{}; outputs are {}", text,
+                           suggestion.empty() ? std::string()
                                               : fmt::format(" (did you mean '{}'?)", suggestion),
-                                          fmt::join(names, ", ")));
+                           fmt::join(names, ", ")));
   }
   std::size_t index = 0;
   std::size_t i = open == std::string::npos ? text.size() : open + 1;
@@ -69,11 +69,11 @@ StudyOutput parse_study_output(const std::string& text, const SourceLocation& wh
   }
   if (open == std::string::npos || digits == 0 || i + 1 != text.size() || text[i] != ']' ||
       index == 0)
-    report_input_error(where, fmt::format("output '{}': write {}[n] with n >= 1 (the {})", text,
-                                          quantity,
-                                          it->second == Quantity::kCriticalSpeed
-                                              ? "mode number"
-                                              : "user node, as in the case file"));
+    report_input_error(
+        where,
+        fmt::format("output '{}': write {}[n] with n >= 1 (the {})", text, quantity,
+                    it->second == Quantity::kCriticalSpeed ? "mode number"
+                                                           : "user node, as in the case file"));
   return {it->second, index, text, where};
 }
 
@@ -87,8 +87,7 @@ void check_output(const StudyOutput& output, const Case& c) {
   }
   if (c.sweep_rpm.empty()) fail("the case has no [sweep], so no response peaks");
   const std::size_t nodes = c.one_mass ? 2 : c.rotor.node_count();
-  if (output.index > nodes)
-    fail(fmt::format("the case has {} nodes, not {}", nodes, output.index));
+  if (output.index > nodes) fail(fmt::format("the case has {} nodes, not {}", nodes, output.index));
   if (output.quantity >= Quantity::kSeparationMargin && !c.operating)
     fail("the case has no [operating] range");
 }
@@ -107,7 +106,8 @@ Case reduce_to_outputs(Case c, const std::vector<StudyOutput>& outputs) {
   bool critical = false;
   std::vector<std::size_t> stations;
   for (const StudyOutput& o : outputs) {
-    if (o.quantity == Quantity::kCriticalSpeed) critical = true;
+    if (o.quantity == Quantity::kCriticalSpeed)
+      critical = true;
     else if (std::find(stations.begin(), stations.end(), o.index - 1) == stations.end())
       stations.push_back(o.index - 1);
   }
@@ -118,8 +118,10 @@ Case reduce_to_outputs(Case c, const std::vector<StudyOutput>& outputs) {
   return c;
 }
 
-std::optional<double> output_value(const StudyOutput& output, const Case& c,
-                                   const CaseResults& results, std::string& why) {
+std::optional<double> output_value(const StudyOutput& output,
+                                   const Case& c,
+                                   const CaseResults& results,
+                                   std::string& why) {
   if (output.quantity == Quantity::kCriticalSpeed) {
     if (!results.critical_speeds) {
       why = "the case has no [critical_speeds]";

@@ -72,10 +72,30 @@ class SampleRunner {
     root_ = parse_toml(source);
     const Case base = parse_case_table(root_, study.case_path);
     for (const StudyOutput& o : study.outputs) check_output(o, base);
-    // Each path must lead to a number's place in this case: tried with the median value.
+    // Each path must lead to a number's place in this case, one the case reader takes (not a
+    // misspelt key): tried alone with the distribution's median, or with each listed value until
+    // one is taken (a list may hold values the reader rejects: those samples fail alone).
     for (const Parameter& p : study.parameters) {
-      toml::table copy = root_;
-      apply_parameter(copy, p.path, p.distribution.quantile(0.5), p.where);
+      const bool list = p.distribution.kind == Distribution::Kind::kList;
+      const std::vector<double> tries =
+          list ? p.distribution.values : std::vector<double>{p.distribution.quantile(0.5)};
+      std::string first_error;
+      for (double value : tries) {
+        toml::table copy = root_;
+        apply_parameter(copy, p.path, value, p.where);
+        try {
+          parse_case_table(copy, study.case_name);
+          first_error.clear();
+          break;
+        } catch (const InputError& e) {
+          if (first_error.empty())
+            first_error = fmt::format("at {} {}, the case reader says: {}",
+                                      list ? "its value" : "its median value", value, e.what());
+        }
+      }
+      if (!first_error.empty())
+        report_input_error(p.where,
+                           fmt::format("parameter path '{}': {}", p.path.text, first_error));
     }
   }
 
@@ -182,7 +202,9 @@ std::size_t shard_begin(std::size_t samples, Shard shard) {
                                   shard.count);
 }
 
-ShardCounts run_study_shard(const Study& study, Shard shard, const fs::path& out_dir,
+ShardCounts run_study_shard(const Study& study,
+                            Shard shard,
+                            const fs::path& out_dir,
                             const std::function<void(std::size_t)>& progress) {
   const SampleRunner runner(study);
   fs::create_directories(out_dir);
@@ -214,9 +236,12 @@ ShardCounts run_study_shard(const Study& study, Shard shard, const fs::path& out
         const std::size_t comma = row.find(',') + 1;
         const std::string status = row.substr(comma, row.find(',', comma) - comma);
         ++counts.samples;
-        if (status == "ok") ++counts.ok;
-        else if (status == "partial") ++counts.partial;
-        else ++counts.failed;
+        if (status == "ok")
+          ++counts.ok;
+        else if (status == "partial")
+          ++counts.partial;
+        else
+          ++counts.failed;
       }
       if (progress) progress(first + count - begin);
     }
@@ -245,8 +270,7 @@ void merge_study(const fs::path& out_dir) {
   if (shards.empty()) merge_error(out_dir, "no complete shard (shard-K-of-N.csv) in this folder");
   if (shards.size() > 1)
     merge_error(out_dir, fmt::format("shards of {} different counts N ({}): remove the stale ones",
-                                     shards.size(),
-                                     fmt::join(std::views::keys(shards), ", ")));
+                                     shards.size(), fmt::join(std::views::keys(shards), ", ")));
   const std::size_t count = shards.begin()->first;
   const auto& present = shards.begin()->second;
   std::vector<std::size_t> missing;
@@ -272,16 +296,18 @@ void merge_study(const fs::path& out_dir) {
     std::string first_line, header_read, line;
     std::getline(in, first_line);
     std::getline(in, header_read);
-    const std::string expected_start = fmt::format("# rotor study shard {}/{} samples {} ", k,
-                                                   count, study.samples);
+    const std::string expected_start =
+        fmt::format("# rotor study shard {}/{} samples {} ", k, count, study.samples);
     if (first_line.rfind(expected_start, 0) != 0 || header_read + "\n" != header)
-      merge_error(path, "not a shard of this folder's study.toml (another study, or another "
-                        "sample count): rerun it");
+      merge_error(path,
+                  "not a shard of this folder's study.toml (another study, or another "
+                  "sample count): rerun it");
     const std::string print = first_line.substr(first_line.rfind(' ') + 1);
     if (reference.empty()) reference = print;
     if (print != reference)
-      merge_error(path, "run from another version of the study or case file than shard 0: "
-                        "rerun it");
+      merge_error(path,
+                  "run from another version of the study or case file than shard 0: "
+                  "rerun it");
     std::size_t expected = shard_begin(study.samples, {k, count});
     const std::size_t end = shard_begin(study.samples, {k + 1, count});
     while (std::getline(in, line)) {
@@ -290,8 +316,8 @@ void merge_study(const fs::path& out_dir) {
       const auto [p, error] =
           std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), index);
       if (error != std::errc() || index != expected || fields.size() < 3 + parameters)
-        merge_error(path, fmt::format("row {} is not sample {}: rerun the shard", line.substr(0, 20),
-                                      expected));
+        merge_error(path, fmt::format("row {} is not sample {}: rerun the shard",
+                                      line.substr(0, 20), expected));
       std::vector<std::optional<double>> outputs(study.outputs.size());
       for (std::size_t o = 0; o < outputs.size(); ++o) {
         const std::string& f = fields[2 + parameters + o];
@@ -305,11 +331,12 @@ void merge_study(const fs::path& out_dir) {
       ++expected;
     }
     if (expected != end)
-      merge_error(path, fmt::format("holds samples up to {} of [{}, {}): rerun the shard",
-                                    expected, shard_begin(study.samples, {k, count}), end));
+      merge_error(path, fmt::format("holds samples up to {} of [{}, {}): rerun the shard", expected,
+                                    shard_begin(study.samples, {k, count}), end));
   }
   samples.flush();
-  if (!samples) throw std::runtime_error(fmt::format("cannot write {}", samples_temporary.string()));
+  if (!samples)
+    throw std::runtime_error(fmt::format("cannot write {}", samples_temporary.string()));
   samples.close();
   fs::rename(samples_temporary, samples_path);
   write_atomically(out_dir / "summary.json", summary.json(), "partial");

@@ -54,16 +54,19 @@ StudySummary::StudySummary(const Study& study)
 void StudySummary::add(const std::string& status,
                        const std::vector<std::optional<double>>& outputs) {
   ++samples_;
-  if (status == "ok") ++ok_;
-  else if (status == "partial") ++partial_;
-  else ++failed_;
+  if (status == "ok")
+    ++ok_;
+  else if (status == "partial")
+    ++partial_;
+  else
+    ++failed_;
   for (std::size_t k = 0; k < outputs.size(); ++k)
     if (outputs[k]) values_[k].push_back(*outputs[k]);
   for (std::size_t c = 0; c < study_->criteria.size(); ++c) {
     const Criterion& criterion = study_->criteria[c];
     const std::optional<double>& v = outputs[criterion.output];
-    const bool fails = !v || (criterion.min && *v < *criterion.min) ||
-                       (criterion.max && *v > *criterion.max);
+    const bool fails =
+        !v || (criterion.min && *v < *criterion.min) || (criterion.max && *v > *criterion.max);
     if (fails) ++failures_[c];
   }
 }
@@ -92,8 +95,7 @@ std::string StudySummary::json() const {
       const double mean = sum / static_cast<double>(v.size());
       double squares = 0.0;
       for (double x : values_[k]) squares += (x - mean) * (x - mean);
-      const double sd =
-          v.size() > 1 ? std::sqrt(squares / static_cast<double>(v.size() - 1)) : 0.0;
+      const double sd = v.size() > 1 ? std::sqrt(squares / static_cast<double>(v.size() - 1)) : 0.0;
       out += fmt::format(", \"min\": {}, \"max\": {}, \"mean\": {}, \"sd\": {}, \"quantiles\": {{",
                          number(v.front()), number(v.back()), number(mean), number(sd));
       bool first = true;

@@ -18,7 +18,8 @@ constexpr std::uint64_t splitmix64(std::uint64_t x) {
 
 // A 64-bit random word for (seed, sample, stream): three chained SplitMix64 rounds, so that
 // neighbouring counters in any of the three give unrelated words.
-constexpr std::uint64_t counter_word(std::uint64_t seed, std::uint64_t sample,
+constexpr std::uint64_t counter_word(std::uint64_t seed,
+                                     std::uint64_t sample,
                                      std::uint64_t stream) {
   return splitmix64(splitmix64(splitmix64(seed) ^ sample) ^ (stream * 0xd1b54a32d192ed03ULL));
 }

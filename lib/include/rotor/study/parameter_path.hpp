@@ -34,7 +34,9 @@ ParameterPath parse_parameter_path(const std::string& text, const SourceLocation
 // there and `value` is integral). InputError at `where` when the path does not lead to a
 // number's place in this case (no such table, index beyond the array, no table of that name,
 // a table or string there).
-void apply_parameter(toml::table& root, const ParameterPath& path, double value,
+void apply_parameter(toml::table& root,
+                     const ParameterPath& path,
+                     double value,
                      const SourceLocation& where);
 
 }  // namespace rotor::study

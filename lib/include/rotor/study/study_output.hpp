@@ -50,7 +50,9 @@ Case reduce_to_outputs(Case c, const std::vector<StudyOutput>& outputs);
 
 // The output's value in `results` of case `c`, or nullopt (with `why` set) when the results do
 // not hold it (no such peak or critical speed, an unbounded amplitude, an AF not found).
-std::optional<double> output_value(const StudyOutput& output, const Case& c,
-                                   const CaseResults& results, std::string& why);
+std::optional<double> output_value(const StudyOutput& output,
+                                   const Case& c,
+                                   const CaseResults& results,
+                                   std::string& why);
 
 }  // namespace rotor::study

@@ -40,7 +40,9 @@ struct ShardCounts {
 // in parallel, rows written in sample order: memory independent of the sample count) and writes
 // the shard file into `out_dir` (created when absent). `progress` is called with the number of
 // samples done after each block.
-ShardCounts run_study_shard(const Study& study, Shard shard, const std::filesystem::path& out_dir,
+ShardCounts run_study_shard(const Study& study,
+                            Shard shard,
+                            const std::filesystem::path& out_dir,
                             const std::function<void(std::size_t)>& progress = {});
 
 // The rows: "sample,status,<parameter paths>,<outputs>,note"; status "ok", "partial" (an

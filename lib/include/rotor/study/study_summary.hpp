@@ -25,7 +25,8 @@ struct ProportionInterval {
   double low = 0.0;
   double high = 0.0;
 };
-ProportionInterval wilson_interval(std::size_t successes, std::size_t trials,
+ProportionInterval wilson_interval(std::size_t successes,
+                                   std::size_t trials,
                                    double z = 1.959963984540054);
 
 // The quantile levels summary.json lists.
