@@ -114,3 +114,13 @@ rotor_add_test(bearing_set_test SOURCES bearing_set_test.cpp LIBS rotor::io nloh
 rotor_add_test(study_design_test SOURCES study_design_test.cpp LIBS rotor::study)
 rotor_add_test(study_statistics_test SOURCES study_statistics_test.cpp LIBS rotor::study nlohmann_json::nlohmann_json)
 rotor_add_test(study_shard_test SOURCES study_shard_test.cpp LIBS rotor::study OpenMP::OpenMP_CXX)
+# The study engines (scripts/study-engine-test): GNU parallel shards merged byte-identical to a
+# local run, when GNU parallel is installed (Debian `parallel`, scripts/setup-deps).
+find_program(ROTOR_GNU_PARALLEL parallel)
+if(ROTOR_GNU_PARALLEL)
+  add_test(NAME study_gnu_parallel
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/study-engine-test $<TARGET_FILE:rotor>
+                   ${PROJECT_SOURCE_DIR}/cases/studies/one-mass-stiffness.toml)
+  set_tests_properties(study_gnu_parallel PROPERTIES TIMEOUT 300)
+endif()
+rotor_add_test(study_parameter_path_test SOURCES study_parameter_path_test.cpp LIBS rotor::study)

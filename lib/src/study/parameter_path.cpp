@@ -23,7 +23,14 @@ ParameterPath parse_parameter_path(const std::string& text, const SourceLocation
   };
   while (true) {
     PathPart part;
-    while (i < text.size() && is_key_char(text[i])) part.key += text[i++];
+    if (i < text.size() && text[i] == '"') {  // a quoted part: a name with spaces
+      const std::size_t close = text.find('"', i + 1);
+      if (close == std::string::npos) fail("a quoted part has no closing '\"'");
+      part.key = text.substr(i + 1, close - i - 1);
+      i = close + 1;
+      if (part.key.empty()) fail("an empty quoted part");
+    } else
+      while (i < text.size() && is_key_char(text[i])) part.key += text[i++];
     if (part.key.empty())
       fail("expected a key (letters, digits, '_', '-') at character " + std::to_string(i + 1));
     if (i < text.size() && text[i] == '[') {

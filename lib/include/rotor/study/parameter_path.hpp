@@ -16,7 +16,8 @@ namespace rotor::study {
 
 // Path grammar (docs/study.md): parts separated by '.'; a part is a key, `key[i]` (the i-th,
 // 1-based, table of the array of tables `key`: `section[3].od`), or, right after the key of an
-// array of tables, the `name` of one of its tables (`bearing.left.kxx`). The last part is the
+// array of tables, the `name` of one of its tables (`bearing.left.kxx`); a part with spaces or
+// dots is quoted (`bearing."left bearing".kxx`). The last part is the
 // key whose value is replaced; it may be absent from the case (a default value made explicit).
 struct PathPart {
   std::string key;
