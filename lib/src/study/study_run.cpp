@@ -190,7 +190,7 @@ Shard parse_shard(const std::string& text, const SourceLocation& where) {
   if (slash == std::string::npos || !read(view.substr(0, slash), shard.index) ||
       !read(view.substr(slash + 1), shard.count) || shard.count == 0 ||
       shard.index >= shard.count || shard.count > kMaxStudySamples)
-    report_input_error(where, fmt::format("--shard '{}': write K/N with 0 <= K < N (shard K of N, "
+    report_input_error(where, fmt::format("'{}': write K/N with 0 <= K < N (shard K of N, "
                                           "counted from 0 like Slurm's array task ids)",
                                           text));
   return shard;
