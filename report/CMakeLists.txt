@@ -55,8 +55,9 @@ add_executable(rotor
   cli/plot_command.cpp
   cli/report_command.cpp
   cli/pdf_printer.cpp
+  cli/study_command.cpp
   cli/result_warnings.cpp
 )
-target_link_libraries(rotor PRIVATE rotor::io rotor_io_internal rotor::report CLI11::CLI11 fmt::fmt
-                      rotor_warnings)
+target_link_libraries(rotor PRIVATE rotor::io rotor_io_internal rotor::study rotor::report CLI11::CLI11
+                      fmt::fmt rotor_warnings)
 target_compile_features(rotor PRIVATE cxx_std_20)
