@@ -39,6 +39,7 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(report)
+include(cmake/rotor_install.cmake)  # cmake --install, the CMake package, CPack
 
 if(ROTOR_BUILD_TESTS)
   enable_testing()

@@ -111,3 +111,11 @@ rotor_add_test(critical_speeds_anisotropic_test SOURCES critical_speeds_anisotro
 rotor_add_test(api_study_test SOURCES api_study_test.cpp LIBS rotor::io nlohmann_json::nlohmann_json)
 rotor_add_test(stability_test SOURCES stability_test.cpp LIBS rotor::io)
 rotor_add_test(bearing_set_test SOURCES bearing_set_test.cpp LIBS rotor::io nlohmann_json::nlohmann_json)
+# cmake --install, the CMake package from a consumer project, the installed program
+# (tests/install/install_test.cmake). Needs the whole build (every installed target).
+add_test(NAME install_and_consume
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test "-DGENERATOR=${CMAKE_GENERATOR}"
+                 "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600 LABELS install)

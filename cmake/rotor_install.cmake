@@ -1,0 +1,45 @@
+# `cmake --install`: the rotor program, its man page and docs, the example cases, and the solver
+# library (lib/: rotor_core, rotor_io) with its public headers and an exported CMake package, so
+# that another project does
+#   find_package(rotor 0.1 CONFIG REQUIRED)
+#   target_link_libraries(app PRIVATE rotor::rotor)
+# Report templates are embedded in the program at build time (report/report/embed_templates.cmake),
+# so the installed program needs no template folder and runs from any directory.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# rotor::rotor: the whole library (the case-file reader and result writers with the solvers).
+add_library(rotor_library INTERFACE)
+target_link_libraries(rotor_library INTERFACE rotor_io rotor_core)
+set_target_properties(rotor_library PROPERTIES EXPORT_NAME rotor)
+set_target_properties(rotor_core PROPERTIES EXPORT_NAME core)
+set_target_properties(rotor_io PROPERTIES EXPORT_NAME io)
+# The static libraries name rotor_warnings PRIVATE: CMake 3.25 exports it as a link-only
+# dependency (its compile flags do not reach consumers), so it must be in the export set.
+set_target_properties(rotor_warnings PROPERTIES EXPORT_NAME warnings)
+target_include_directories(rotor_core PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(rotor_io PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+install(TARGETS rotor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS rotor_core rotor_io rotor_library rotor_warnings EXPORT rotorTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/include/rotor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+set(rotor_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/rotor)
+install(EXPORT rotorTargets NAMESPACE rotor:: DESTINATION ${rotor_cmake_dir})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rotorConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/rotorConfig.cmake
+                              INSTALL_DESTINATION ${rotor_cmake_dir})
+# 0.x: a minor version may change the API, so only the same major.minor is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rotorConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/rotorConfig.cmake ${PROJECT_BINARY_DIR}/rotorConfigVersion.cmake
+        DESTINATION ${rotor_cmake_dir})
+
+install(FILES ${PROJECT_SOURCE_DIR}/docs/rotor.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/ARCHITECTURE.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
+        PATTERN rotor.1 EXCLUDE)
+# The thesis cases and the examples, to run from anywhere: rotor report /usr/share/rotor/cases/thesis
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases DESTINATION ${CMAKE_INSTALL_DATADIR}/rotor)
