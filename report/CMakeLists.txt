@@ -48,6 +48,8 @@ add_executable(rotor
   cli/plot_command.cpp
   cli/report_command.cpp
   cli/result_warnings.cpp
+  cli/check_command.cpp
+  cli/new_command.cpp
 )
 target_link_libraries(rotor PRIVATE rotor::io rotor::report CLI11::CLI11 fmt::fmt rotor_warnings)
 target_compile_features(rotor PRIVATE cxx_std_20)

@@ -101,8 +101,10 @@ rotor_add_test(result_consistency_test SOURCES result_consistency_test.cpp
 # Every case of cases/examples/ runs.
 rotor_add_test(examples_test SOURCES examples_test.cpp LIBS nlohmann_json::nlohmann_json
                TIMEOUT 900)
+# rotor check, rotor new (report/cli/check_command.cpp, new_command.cpp).
+rotor_add_test(check_and_new_test SOURCES check_and_new_test.cpp LIBS nlohmann_json::nlohmann_json)
 foreach(test report_command_test report_browser_test golden_report_test result_consistency_test
-        examples_test)
+        examples_test check_and_new_test)
   target_compile_definitions(${test} PRIVATE ROTOR_EXECUTABLE="$<TARGET_FILE:rotor>"
                              ROTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   add_dependencies(${test} rotor)

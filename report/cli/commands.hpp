@@ -18,5 +18,7 @@ using Action = std::function<int()>;
 void add_run_command(CLI::App& app, Action& action);
 void add_plot_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
+void add_check_command(CLI::App& app, Action& action);
+void add_new_command(CLI::App& app, Action& action);
 
 }  // namespace rotor::cli

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   add_run_command(app, action);
   add_plot_command(app, action);
   add_report_command(app, action);
+  add_check_command(app, action);
+  add_new_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
