@@ -20,13 +20,14 @@ set_target_properties(rotor_warnings PROPERTIES EXPORT_NAME warnings)
 target_include_directories(rotor_core PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(rotor_io PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-install(TARGETS rotor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS rotor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(TARGETS rotor_core rotor_io rotor_library rotor_warnings EXPORT rotorTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/include/rotor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/include/rotor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        COMPONENT development)
 
 set(rotor_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/rotor)
-install(EXPORT rotorTargets NAMESPACE rotor:: DESTINATION ${rotor_cmake_dir})
+install(EXPORT rotorTargets NAMESPACE rotor:: DESTINATION ${rotor_cmake_dir} COMPONENT development)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rotorConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/rotorConfig.cmake
                               INSTALL_DESTINATION ${rotor_cmake_dir})
@@ -34,12 +35,42 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rotorConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rotorConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rotorConfig.cmake ${PROJECT_BINARY_DIR}/rotorConfigVersion.cmake
-        DESTINATION ${rotor_cmake_dir})
+        DESTINATION ${rotor_cmake_dir} COMPONENT development)
 
-install(FILES ${PROJECT_SOURCE_DIR}/docs/rotor.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/rotor.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/ARCHITECTURE.md
-        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+        DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
-        PATTERN rotor.1 EXCLUDE)
+        COMPONENT runtime PATTERN rotor.1 EXCLUDE)
 # The thesis cases and the examples, to run from anywhere: rotor report /usr/share/rotor/cases/thesis
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases DESTINATION ${CMAKE_INSTALL_DATADIR}/rotor)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases DESTINATION ${CMAKE_INSTALL_DATADIR}/rotor COMPONENT runtime)
+
+# CPack: `cpack -G DEB` in the build folder writes two Debian packages, rotor_<v>_<arch>.deb (the
+# program, man page, docs, cases; `apt install ./rotor_*.deb`) and rotor-dev_<v>_<arch>.deb (the
+# static library, headers and CMake package). The program's library dependencies come from
+# dpkg-shlibdeps (Debian's runtime packages: libcairo2, libpango-1.0-0, liblapack3, libgomp1,
+# ...); figures need a font besides (the DejaVu fonts the plots are drawn with).
+set(CPACK_PACKAGE_NAME rotor)
+set(CPACK_PACKAGE_VENDOR "rotor")
+set(CPACK_PACKAGE_CONTACT "rotor maintainers <rotor@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL runtime development)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME rotor)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "fonts-dejavu-core")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME rotor-dev)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+# What find_package(rotor CONFIG) finds in turn (rotorConfig.cmake.in).
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
+    "libeigen3-dev, libfmt-dev, libtomlplusplus-dev, libspectra-dev, nlohmann-json3-dev, liblapack-dev, libgomp1")
+find_program(ROTOR_DPKG_SHLIBDEPS dpkg-shlibdeps)
+if(ROTOR_DPKG_SHLIBDEPS)
+  set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+else()
+  message(STATUS "dpkg-shlibdeps not found: the .deb will list only fonts-dejavu-core")
+endif()
+include(CPack)
