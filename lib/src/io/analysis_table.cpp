@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {
@@ -22,8 +23,7 @@ AnalysisOptions read_analysis_table(const toml::table& root, const std::string& 
   AnalysisOptions options;
   const toml::table* table = optional_table(root, "analysis", file);
   if (!table) return options;
-  TableReader r(*table, "analysis", file,
-                {"model", "elements_per_section", "beam", "shaft_gyroscopic"});
+  TableReader r(*table, "analysis", file, case_keys::kAnalysis);
   if (const auto model = r.optional_string("model")) {
     const std::optional<Formulation> f = formulation_from_string(*model);
     if (!f)
@@ -88,8 +88,7 @@ std::optional<OneMassModel> read_one_mass_table(const toml::table& root,
                          fmt::format("'{}' is not used by the one-mass model (its data are all in "
                                      "[one_mass]); remove it or use another model",
                                      key));
-  TableReader r(*table, "one_mass", file,
-                {"weight", "mass", "eccentricity", "unbalance", "ks", "k", "c", "omega_c"});
+  TableReader r(*table, "one_mass", file, case_keys::kOneMass);
   OneMassModel m;
   const auto mass = r.optional_number("mass"), weight = r.optional_number("weight");
   if (mass.has_value() == weight.has_value())
@@ -137,8 +136,7 @@ void check_fe_mesh(const toml::table& root, const std::string& file, const Case&
   if (c.analysis.fe.beam != BeamTheory::kEulerBernoulli)
     for (std::size_t i = 0; i < c.rotor.sections.size(); ++i)
       if (c.rotor.sections[i].tapered()) {
-        TableReader r(*root.get("analysis")->as_table(), "analysis", file,
-                      {"model", "elements_per_section", "beam", "shaft_gyroscopic"});
+        TableReader r(*root.get("analysis")->as_table(), "analysis", file, case_keys::kAnalysis);
         r.fail("beam", fmt::format("= \"{}\" needs uniform sections, but section[{}] is tapered; "
                                    "tapered sections are solved with beam = \"euler\" only",
                                    to_string(c.analysis.fe.beam), i + 1));
@@ -147,8 +145,7 @@ void check_fe_mesh(const toml::table& root, const std::string& file, const Case&
   const double total = static_cast<double>(c.analysis.fe.elements_per_section) *
                        static_cast<double>(c.rotor.sections.size());
   if (total <= static_cast<double>(kMaxElements)) return;
-  TableReader r(*root.get("analysis")->as_table(), "analysis", file,
-                {"model", "elements_per_section", "beam", "shaft_gyroscopic"});
+  TableReader r(*root.get("analysis")->as_table(), "analysis", file, case_keys::kAnalysis);
   r.fail("elements_per_section",
          fmt::format("gives {} finite elements; the limit is {}", total, kMaxElements));
 }
@@ -156,12 +153,12 @@ void check_fe_mesh(const toml::table& root, const std::string& file, const Case&
 void read_campbell_table(const toml::table& root, const std::string& file, Case& c) {
   const toml::table* table = optional_table(root, "campbell", file);
   if (!table) return;
-  TableReader r(*table, "campbell", file, {"speeds", "modes"});
+  TableReader r(*table, "campbell", file, case_keys::kCampbell);
   const toml::node* speeds = r.node("speeds");
   if (!speeds) r.fail("speeds", "is required: speeds = { from = ..., to = ..., points = ... }");
   if (!speeds->is_table())
     r.fail("speeds", "must be an inline table: speeds = { from = ..., to = ..., points = ... }");
-  TableReader s(*speeds->as_table(), "campbell.speeds", file, {"from", "to", "points"});
+  TableReader s(*speeds->as_table(), "campbell.speeds", file, case_keys::kRange);
   const double from = s.number("from"), to = s.number("to");
   s.require_non_negative("from", from);
   if (!(to > from))

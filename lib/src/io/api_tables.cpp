@@ -8,6 +8,7 @@
 
 #include "rotor/analysis/api_unbalance.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/critical_speed_tables.hpp"
 
 namespace rotor {
@@ -51,7 +52,7 @@ std::vector<Probe> read_probes(const toml::table& root, const std::string& path,
   std::set<std::string> seen;
   const auto tables = table_array(root, "probe", path);
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("probe[{}]", i + 1), path, {"name", "node", "angle"});
+    TableReader r(*tables[i], fmt::format("probe[{}]", i + 1), path, case_keys::kProbe);
     Probe p;
     p.node = read_station(r, c.rotor.node_count());
     const double angle = r.number("angle");
@@ -72,8 +73,7 @@ std::vector<Clearance> read_clearances(const toml::table& root,
   std::set<std::string> seen;
   const auto tables = table_array(root, "clearance", path);
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("clearance[{}]", i + 1), path,
-                  {"name", "node", "radial"});
+    TableReader r(*tables[i], fmt::format("clearance[{}]", i + 1), path, case_keys::kClearance);
     Clearance cl;
     cl.node = read_station(r, c.rotor.node_count());
     const double radial = r.number("radial");
@@ -97,7 +97,7 @@ std::vector<UnbalanceCase> read_unbalance_cases(const toml::table& root,
   const auto tables = table_array(root, "unbalance_case", path);
   for (std::size_t i = 0; i < tables.size(); ++i) {
     const std::string where = fmt::format("unbalance_case[{}]", i + 1);
-    TableReader r(*tables[i], where, path, {"name", "unbalance", "api_mode", "multiplier"});
+    TableReader r(*tables[i], where, path, case_keys::kUnbalanceCase);
     UnbalanceCase uc;
     if (!r.has("name")) r.fail("name", "is required (it names the case's result files)");
     uc.name = read_name(r, "", seen, "unbalance case");
@@ -135,7 +135,7 @@ std::vector<UnbalanceCase> read_unbalance_cases(const toml::table& root,
         r.fail("multiplier", "goes with 'api_mode' (or on an unbalance with amount = \"api\")");
       for (std::size_t k = 0; k < unbalances.size(); ++k) {
         TableReader u(*unbalances[k], fmt::format("{}.unbalance[{}]", where, k + 1), path,
-                      kUnbalanceKeys);
+                      case_keys::kUnbalance);
         uc.unbalances.push_back(read_unbalance(u, c));
       }
     }
@@ -152,7 +152,7 @@ Unbalance read_unbalance(TableReader& r, const Case& c) {
   const toml::node* amount = r.node("amount");
   if (!amount) r.fail("amount", "is required");
   if (const toml::table* table = amount->as_table()) {
-    TableReader a(*table, r.where() + ".amount", r.file(), {"value", "unit"});
+    TableReader a(*table, r.where() + ".amount", r.file(), case_keys::kAmount);
     const double value = a.number("value");
     a.require_non_negative("value", value);
     const std::string unit = a.string("unit");

@@ -6,12 +6,14 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <map>
 
 #include "bearing_table.hpp"
 #include "rotor/conventions.hpp"
 #include "rotor/io/analysis_table.hpp"
 #include "rotor/io/api_tables.hpp"
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/critical_speed_tables.hpp"
 #include "rotor/io/fluid_film_reader.hpp"
 #include "rotor/io/operating_table.hpp"
@@ -25,29 +27,8 @@ namespace rotor {
 namespace {
 
 // The top-level tables a case may have.
-const std::vector<std::string> kTopLevelKeys = {"case",
-                                                "material",
-                                                "section",
-                                                "disk",
-                                                "bearing",
-                                                "seal",
-                                                "point_mass",
-                                                "static",
-                                                "unbalance",
-                                                "sweep",
-                                                "output",
-                                                "analysis",
-                                                "one_mass",
-                                                "campbell",
-                                                "operating",
-                                                "critical_speeds",
-                                                "critical_speed_map",
-                                                "shape",
-                                                "probe",
-                                                "clearance",
-                                                "unbalance_case",
-                                                "stability",
-                                                "stage"};
+const std::vector<std::string> kTopLevelKeys(std::begin(case_keys::kTopLevel),
+                                             std::end(case_keys::kTopLevel));
 
 bool valid_case_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name.front() == '.') return false;
@@ -77,7 +58,7 @@ struct CaseHeader {
 CaseHeader read_header(const toml::table& root, const std::string& file) {
   const toml::table* table = optional_table(root, "case", file);
   if (!table) report_input_error({file, 1, 1}, "the [case] table is missing");
-  TableReader r(*table, "case", file, {"name", "title", "description", "source", "units", "g"});
+  TableReader r(*table, "case", file, case_keys::kCase);
   CaseHeader header;
   header.name = r.optional_string("name").value_or(std::filesystem::path(file).stem().string());
   if (!valid_case_name(header.name))
@@ -104,8 +85,7 @@ std::map<std::string, Material> read_materials(const toml::table& root,
   std::map<std::string, Material> materials;
   const auto tables = table_array(root, "material", file);
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("material[{}]", i + 1), file,
-                  {"name", "E", "G", "density", "weight_density"});
+    TableReader r(*tables[i], fmt::format("material[{}]", i + 1), file, case_keys::kMaterial);
     Material m;
     m.name = r.string("name");
     if (materials.count(m.name)) r.fail("name", fmt::format("'{}' is defined twice", m.name));
@@ -186,8 +166,7 @@ std::vector<Section> read_sections(const toml::table& root,
   std::vector<Section> sections;
   std::size_t total_elements = 0;
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("section[{}]", i + 1), file,
-                  {"length", "od", "id", "area", "I", "material", "elements", "added_mass"});
+    TableReader r(*tables[i], fmt::format("section[{}]", i + 1), file, case_keys::kSection);
     Section s;
     const double length = r.number("length");
     r.require_positive("length", length);
@@ -267,9 +246,7 @@ std::vector<Disk> read_disks(const toml::table& root,
   std::vector<Disk> disks;
   const auto tables = table_array(root, "disk", file);
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("disk[{}]", i + 1), file,
-                  {"node", "name", "mass", "weight", "it", "ip", "diameter", "thickness", "od",
-                   "id", "width", "material", "gyroscopic", "rotary_inertia"});
+    TableReader r(*tables[i], fmt::format("disk[{}]", i + 1), file, case_keys::kDisk);
     Disk d;
     d.node = read_node(r, node_count);
     r.optional_string("name");
@@ -345,11 +322,7 @@ constexpr std::string_view kDampingKeys[4] = {"cxx", "cxy", "cyx", "cyy"};
 constexpr std::string_view kOmegaDampingKeys[4] = {"omega_cxx", "omega_cxy", "omega_cyx",
                                                    "omega_cyy"};
 
-constexpr std::string_view kBearingKeys[] = {
-    "node", "name", "rigid", "k", "c", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy",
-    "omega_cxx", "omega_cxy", "omega_cyx", "omega_cyy", "speeds", "extrapolate", "set",
-    // computed bearings (io/fluid_film_bearings.hpp)
-    "type", "diameter", "length", "clearance", "viscosity", "temperature", "load", "load_angle"};
+constexpr auto& kBearingKeys = case_keys::kBearing;
 
 }  // namespace
 
@@ -486,10 +459,7 @@ Bearing read_bearing(TableReader& r, const UnitFactors& u, std::size_t node_coun
 namespace {
 
 // The keys of a [[bearing.set]] table: a name and the bearing's coefficient keys.
-constexpr std::string_view kBearingSetKeys[] = {
-    "name",      "k",         "c",         "kxx",    "kxy",        "kyx",
-    "kyy",       "cxx",       "cxy",       "cyx",    "cyy",        "omega_cxx",
-    "omega_cxy", "omega_cyx", "omega_cyy", "speeds", "extrapolate"};
+constexpr auto& kBearingSetKeys = case_keys::kBearingSet;
 
 bool valid_set_name(const std::string& name) {
   if (name.empty() || name.size() > 50 || name == "nominal") return false;
@@ -578,7 +548,7 @@ std::vector<Unbalance> read_unbalances(const toml::table& root,
   std::vector<Unbalance> unbalances;
   const auto tables = table_array(root, "unbalance", file);
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("unbalance[{}]", i + 1), file, kUnbalanceKeys);
+    TableReader r(*tables[i], fmt::format("unbalance[{}]", i + 1), file, case_keys::kUnbalance);
     unbalances.push_back(read_unbalance(r, c));  // io/api_tables.hpp: the forms of `amount`
   }
   return unbalances;
@@ -587,7 +557,7 @@ std::vector<Unbalance> read_unbalances(const toml::table& root,
 void read_sweep(const toml::table& root, const std::string& file, Case& c) {
   const toml::table* table = optional_table(root, "sweep", file);
   if (!table) return;
-  TableReader r(*table, "sweep", file, {"from", "to", "step", "points", "spacing", "speeds"});
+  TableReader r(*table, "sweep", file, case_keys::kSweep);
   if (const auto speeds = r.optional_numbers("speeds")) {
     if (r.has("from") || r.has("to") || r.has("step") || r.has("points"))
       r.fail("speeds", "a listed sweep takes no 'from', 'to', 'step' or 'points'");
@@ -651,7 +621,7 @@ void read_output(const toml::table& root, const std::string& file, Case& c) {
   c.stations.clear();
   const toml::table* table = optional_table(root, "output", file);
   if (table) {
-    TableReader r(*table, "output", file, {"stations", "rates", "bearing_forces"});
+    TableReader r(*table, "output", file, case_keys::kOutput);
     c.write_rates = r.optional_bool("rates").value_or(false);
     c.write_bearing_forces = r.optional_bool("bearing_forces").value_or(false);
     if (const toml::node* n = r.node("stations")) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {
@@ -21,7 +22,7 @@ bool anisotropic(const Bearing& b) {
 void read_critical_speeds(const toml::table& root, const std::string& file, Case& c) {
   const toml::table* table = optional_table(root, "critical_speeds", file);
   if (!table) return;
-  TableReader r(*table, "critical_speeds", file, {"max_rpm", "count", "bearing_stiffness"});
+  TableReader r(*table, "critical_speeds", file, case_keys::kCriticalSpeeds);
   CriticalSpeedRequest request;
   if (const auto max_rpm = r.optional_number("max_rpm")) {
     r.require_positive("max_rpm", *max_rpm);
@@ -63,13 +64,12 @@ void read_critical_speeds(const toml::table& root, const std::string& file, Case
 void read_critical_speed_map(const toml::table& root, const std::string& file, Case& c) {
   const toml::table* table = optional_table(root, "critical_speed_map", file);
   if (!table) return;
-  TableReader r(*table, "critical_speed_map", file, {"stiffness", "modes"});
+  TableReader r(*table, "critical_speed_map", file, case_keys::kCriticalSpeedMap);
   const toml::node* stiffness = r.node("stiffness");
   if (!stiffness || !stiffness->is_table())
     r.fail("stiffness",
            "is required, as an inline table: stiffness = { from = ..., to = ..., points = ... }");
-  TableReader s(*stiffness->as_table(), "critical_speed_map.stiffness", file,
-                {"from", "to", "points"});
+  TableReader s(*stiffness->as_table(), "critical_speed_map.stiffness", file, case_keys::kRange);
   const double from = s.number("from"), to = s.number("to");
   s.require_positive("from", from);
   if (!(to > from))
@@ -105,7 +105,7 @@ void read_shapes(const toml::table& root, const std::string& file, Case& c) {
     report_input_error(location_of(file, *root.get("shape")),
                        fmt::format("at most {} [[shape]] tables", kMaxShapes));
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("shape[{}]", i + 1), file, {"speed_rpm"});
+    TableReader r(*tables[i], fmt::format("shape[{}]", i + 1), file, case_keys::kShape);
     const double rpm = r.number("speed_rpm");
     r.require_positive("speed_rpm", rpm);
     if (std::find(c.shape_rpm.begin(), c.shape_rpm.end(), rpm) != c.shape_rpm.end())

@@ -6,6 +6,7 @@
 #include "rotor/conventions.hpp"
 #include "rotor/io/bearings_file.hpp"
 #include "rotor/io/case_file.hpp"
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/fluid_film_reader.hpp"
 #include "rotor/io/input_error.hpp"
 #include "rotor/io/toml_reader.hpp"
@@ -31,7 +32,7 @@ double read_viscosity(TableReader& r, const UnitFactors& u) {
     r.require_positive("viscosity", mu);
     return mu * to_si;
   }
-  TableReader t(*n->as_table(), r.where() + ".viscosity", r.file(), {"temperatures", "values"});
+  TableReader t(*n->as_table(), r.where() + ".viscosity", r.file(), case_keys::kViscosityTable);
   const auto temperatures = t.optional_numbers("temperatures");
   const auto values = t.optional_numbers("values");
   if (!temperatures || !values) t.fail_table("needs 'temperatures' and 'values'");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {
@@ -13,7 +14,7 @@ std::optional<OperatingRange> read_operating_table(const toml::table& root,
   if (!node->is_table())
     report_input_error(location_of(path, *node),
                        "'operating' must be a table, written [operating]");
-  TableReader r(*node->as_table(), "operating", path, {"from", "to", "trip"});
+  TableReader r(*node->as_table(), "operating", path, case_keys::kOperating);
   OperatingRange range;
   range.from_rpm = r.number("from");
   range.to_rpm = r.number("to");

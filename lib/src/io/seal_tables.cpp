@@ -6,16 +6,14 @@
 
 #include "bearing_table.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {
 namespace {
 
 // A bearing's keys less `rigid`, plus the added mass terms.
-constexpr std::string_view kSealKeys[] = {
-    "node",   "name",        "k",   "c",   "kxx",       "kxy",       "kyx",       "kyy",
-    "cxx",    "cxy",         "cyx", "cyy", "omega_cxx", "omega_cxy", "omega_cyx", "omega_cyy",
-    "speeds", "extrapolate", "m",   "mxx", "mxy",       "myx",       "myy"};
+constexpr auto& kSealKeys = case_keys::kSeal;
 
 constexpr std::string_view kMassKeys[4] = {"mxx", "mxy", "myx", "myy"};
 
@@ -77,8 +75,7 @@ void read_point_mass_tables(const toml::table& root, const std::string& file, Ca
   const auto tables = table_array(root, "point_mass", file);
   const std::size_t nodes = c.rotor.node_count();
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    TableReader r(*tables[i], fmt::format("point_mass[{}]", i + 1), file,
-                  {"node", "name", "mass", "weight"});
+    TableReader r(*tables[i], fmt::format("point_mass[{}]", i + 1), file, case_keys::kPointMass);
     Disk d;
     d.node = read_node(r, nodes);
     r.optional_string("name");

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "rotor/conventions.hpp"
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {
@@ -100,9 +101,7 @@ void read_stability_tables(const toml::table& root, const std::string& file, Cas
   StabilityRequest request;
   std::optional<TableReader> r;
   if (table)
-    r.emplace(
-        *table, "stability", file,
-        std::initializer_list<std::string_view>{"speeds", "modes", "level1_node", "level1_points"});
+    r.emplace(*table, "stability", file, std::span<const std::string_view>(case_keys::kStability));
   if (r && r->has("speeds")) {
     const auto speeds = r->optional_numbers("speeds");
     if (!speeds) r->fail("speeds", "must be an array of speeds in rpm");
@@ -138,9 +137,7 @@ void read_stability_tables(const toml::table& root, const std::string& file, Cas
                          fmt::format("more than {} [[stage]] tables", kMaxStages));
     Level1Request level1;
     for (std::size_t i = 0; i < stages.size(); ++i) {
-      TableReader s(*stages[i], fmt::format("stage[{}]", i + 1), file,
-                    {"node", "name", "power", "impeller_diameter", "restrictive_dimension",
-                     "density_ratio", "discharge_density", "suction_density", "type"});
+      TableReader s(*stages[i], fmt::format("stage[{}]", i + 1), file, case_keys::kStage);
       if (!c.operating)
         s.fail_table(
             "the Level I screening runs at the maximum continuous speed: give an "

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "rotor/io/case_keys.hpp"
 #include "rotor/io/toml_reader.hpp"
 
 namespace rotor {
@@ -14,7 +15,7 @@ constexpr std::int64_t kMaxStaticSamples = 1000;
 void read_static_table(const toml::table& root, const std::string& file, Case& c) {
   const toml::table* table = optional_table(root, "static", file);
   if (!table) return;
-  TableReader r(*table, "static", file, {"gravity", "supports", "samples_per_section"});
+  TableReader r(*table, "static", file, case_keys::kStatic);
   StaticOptions options;
   options.gravity = Eigen::Vector2d(0.0, -c.units.gravity * c.units.length);
   if (const auto gravity = r.optional_numbers("gravity")) {

@@ -29,7 +29,6 @@ inline constexpr UnbalanceUnit kUnbalanceUnits[] = {
 // the rotor mass and N = [operating] to (api_unbalance.hpp); `multiplier` (default 2) goes only
 // with "api". Throws InputError at the offending key.
 Unbalance read_unbalance(TableReader& r, const Case& c);
-inline constexpr std::string_view kUnbalanceKeys[] = {"node", "amount", "phase", "multiplier"};
 
 // Reads [[probe]], [[clearance]] and [[unbalance_case]] into `c`, after the rotor, [operating],
 // [sweep] and [critical_speeds] are read. A one-mass case may have none of them.
