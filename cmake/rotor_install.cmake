@@ -6,6 +6,9 @@
 # Report templates are embedded in the program at build time (report/report/embed_templates.cmake),
 # so the installed program needs no template folder and runs from any directory.
 include(GNUInstallDirs)
+# `make install` and cpack install what is built and build nothing first (as `cmake --install`):
+# packaging after `cmake --build` does not rebuild the test suite (ctest deb_package).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 include(CMakePackageConfigHelpers)
 
 # rotor::rotor: the whole library (the case-file reader and result writers with the solvers).

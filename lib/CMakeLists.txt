@@ -64,10 +64,12 @@ target_link_libraries(rotor_core
 add_library(rotor_io STATIC
   src/case_results.cpp
   src/case_evaluator.cpp
+  src/design_criteria.cpp
   src/io/content_hash.cpp
   src/io/input_error.cpp
   src/io/toml_reader.cpp
   src/io/case_file.cpp
+  src/io/case_schema.cpp
   src/io/seal_tables.cpp
   src/io/static_table.cpp
   src/io/static_file.cpp

@@ -50,6 +50,7 @@ add_executable(rotor
   cli/result_warnings.cpp
   cli/check_command.cpp
   cli/new_command.cpp
+  cli/schema_command.cpp
 )
 target_link_libraries(rotor PRIVATE rotor::io rotor::report CLI11::CLI11 fmt::fmt rotor_warnings)
 target_compile_features(rotor PRIVATE cxx_std_20)

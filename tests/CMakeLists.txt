@@ -103,8 +103,10 @@ rotor_add_test(examples_test SOURCES examples_test.cpp LIBS nlohmann_json::nlohm
                TIMEOUT 900)
 # rotor check, rotor new (report/cli/check_command.cpp, new_command.cpp).
 rotor_add_test(check_and_new_test SOURCES check_and_new_test.cpp LIBS nlohmann_json::nlohmann_json)
+# rotor report --fail-on criteria, the CI gate (rotor/design_criteria.hpp).
+rotor_add_test(fail_on_criteria_test SOURCES fail_on_criteria_test.cpp TIMEOUT 900)
 foreach(test report_command_test report_browser_test golden_report_test result_consistency_test
-        examples_test check_and_new_test)
+        examples_test check_and_new_test fail_on_criteria_test)
   target_compile_definitions(${test} PRIVATE ROTOR_EXECUTABLE="$<TARGET_FILE:rotor>"
                              ROTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   add_dependencies(${test} rotor)
@@ -121,3 +123,17 @@ add_test(NAME install_and_consume
                  "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600 LABELS install)
+# rotor schema case: every case file validates against it, unknown keys fail it
+# (tests/schema/validate_cases.py; python3-jsonschema from scripts/setup-deps).
+add_test(NAME case_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_cases.py
+                                  $<TARGET_FILE:rotor> ${PROJECT_SOURCE_DIR})
+set_tests_properties(case_schema PROPERTIES TIMEOUT 300 LABELS schema)
+# cpack -G DEB: the packages' dependencies and contents (tests/install/deb_test.cmake).
+find_program(ROTOR_DPKG_DEB dpkg-deb)
+if(ROTOR_DPKG_DEB)
+  add_test(NAME deb_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb_test
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.cmake)
+  set_tests_properties(deb_package PROPERTIES TIMEOUT 900 LABELS install)
+endif()

@@ -20,5 +20,6 @@ void add_plot_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 void add_check_command(CLI::App& app, Action& action);
 void add_new_command(CLI::App& app, Action& action);
+void add_schema_command(CLI::App& app, Action& action);
 
 }  // namespace rotor::cli

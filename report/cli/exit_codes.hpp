@@ -10,6 +10,8 @@ enum ExitCode : int {
                           // --out, an OUT/<name> that is not rotor's: output_folder.hpp), found
                           // before any solving
   kNumericalFailure = 3,  // results written, but some points are singular (see summary.json)
+  kCriteriaFailed = 4,    // `rotor report CASE --fail-on criteria`: the report was written, and a
+                          // design criterion fails (rotor/design_criteria.hpp; docs/ci.md)
 };
 
 }  // namespace rotor::cli

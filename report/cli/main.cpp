@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
       "not write: only folders holding its .rotor-output marker, or empty ones, are replaced), 3 "
       "numerical failure (results written, but some cannot be vouched for: singular points, "
       "uncertain critical speeds, a Campbell diagram whose modes could not be told apart; "
-      "stderr says which).",
+      "stderr says which), 4 a design criterion failed (rotor report --fail-on criteria; the "
+      "report is written). Every command: docs/cli.md, man rotor.",
       "rotor"};
   app.set_version_flag("--version", fmt::format("rotor {}", rotor::program_version()));
   app.require_subcommand(1);
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   add_report_command(app, action);
   add_check_command(app, action);
   add_new_command(app, action);
+  add_schema_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,6 +11,7 @@
 #include "report/render.hpp"
 #include "result_warnings.hpp"
 #include "rotor/case_results.hpp"
+#include "rotor/design_criteria.hpp"
 #include "rotor/io/case_file.hpp"
 #include "rotor/io/content_hash.hpp"
 #include "rotor/io/output_folder.hpp"
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 struct ReportOptions {
   std::string path;
   CommonOptions common;
+  std::string fail_on;  // --fail-on: "" or "criteria"
 };
 
 void write_report(const OutputFolder& folder, const report::BuiltReport& built) {
@@ -60,7 +62,7 @@ int definition_report(const std::string& path, const CommonOptions& common) {
   return kSuccess;
 }
 
-int design_report(const SourceText& source, const CommonOptions& common) {
+int design_report(const SourceText& source, const CommonOptions& common, bool fail_on_criteria) {
   const Case c = parse_case(source.text, source.path);
   OutputFolder::check_location(common.out_dir, c.name);  // a bad --out costs no solve
   const CaseResults results = run_case(c);
@@ -73,7 +75,17 @@ int design_report(const SourceText& source, const CommonOptions& common) {
   if (!common.quiet)
     fmt::print("{}: design report, {} figures -> {}\n", c.name, built.figures.size(),
                (folder.final_path() / "report.html").string());
-  return warn_about_results(c, results);
+  const int status = warn_about_results(c, results);
+  if (!fail_on_criteria) return status;
+  // --fail-on criteria: the CI gate (docs/ci.md). Its code wins over kNumericalFailure, whose
+  // warnings are printed above all the same.
+  const std::vector<CriterionFailure> failures = failed_criteria(c, results);
+  if (failures.empty()) return status;
+  fmt::print(stderr, "rotor: {} design criteri{} failed:\n", failures.size(),
+             failures.size() == 1 ? "on" : "a");
+  for (const CriterionFailure& f : failures)
+    fmt::print(stderr, "  {}: {}\n", f.criterion, f.message);
+  return kCriteriaFailed;
 }
 
 int report(const ReportOptions& options) {
@@ -85,9 +97,17 @@ int report(const ReportOptions& options) {
   // not "the [case] table is missing". Anything else is read as a case file.
   const toml::table root = parse_toml(source);
   const bool named_as_definition = fs::path(path).filename() == "report.toml";
-  if (root.contains("report") || (named_as_definition && !root.contains("case")))
+  if (root.contains("report") || (named_as_definition && !root.contains("case"))) {
+    if (!options.fail_on.empty()) {
+      fmt::print(stderr,
+                 "rotor: error: --fail-on criteria applies to a case file's design report, not "
+                 "to a report definition ({}) (see rotor report --help)\n",
+                 path);
+      return kBadInput;
+    }
     return definition_report(path, options.common);
-  return design_report(source, options.common);
+  }
+  return design_report(source, options.common, options.fail_on == "criteria");
 }
 
 }  // namespace
@@ -108,6 +128,13 @@ void add_report_command(CLI::App& app, Action& action) {
       ->required();
   command->add_option("--out", options->common.out_dir, "Output folder (default: out)");
   command->add_flag("-q,--quiet", options->common.quiet, "Print nothing but warnings and errors");
+  command
+      ->add_option("--fail-on", options->fail_on,
+                   "criteria: exit with code 4 when a design criterion of the report fails "
+                   "(separation margin, amplitude limit A_vl, clearance, API 617 Level I), listing "
+                   "the failures on stderr; the report is written all the same (design reports "
+                   "of case files only)")
+      ->check(CLI::IsMember({"criteria"}));
   command->callback([options, &action] { action = [options] { return report(*options); }; });
 }
 
