@@ -19,11 +19,11 @@ void append_failures(const Case& c,
     const ResponsePeak& p = r.peaks[i];
     out.push_back(
         {"separation margin",
-         fmt::format("{}peak at node {}, {:.0f} rpm: separation margin {:.1f} % {}, "
+         fmt::format("{}peak at node {}, {:.0f} rpm: separation margin {:.1f} %{}, "
                      "API 684 requires {:.1f} %",
                      prefix, p.node + 1, rad_per_s_to_rpm(p.spin_speed), sm.margin_percent,
                      sm.position == SeparationMargin::Position::kInside
-                         ? "(inside the operating range)"
+                         ? " (inside the operating range)"
                          : "",
                      sm.required_percent)});
   }
