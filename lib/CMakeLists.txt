@@ -70,10 +70,12 @@ target_link_libraries(rotor_core
 add_library(rotor_io STATIC
   src/case_results.cpp
   src/case_evaluator.cpp
+  src/design_criteria.cpp
   src/io/content_hash.cpp
   src/io/input_error.cpp
   src/io/toml_reader.cpp
   src/io/case_file.cpp
+  src/io/case_schema.cpp
   src/io/seal_tables.cpp
   src/io/static_table.cpp
   src/io/static_file.cpp
@@ -96,9 +98,11 @@ target_include_directories(rotor_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_compile_features(rotor_io PUBLIC cxx_std_20)
 # The TOML table readers (lib/internal/rotor/io/) are private to io/: no public header includes
 # toml++. In-tree programs that read TOML files of their own (report definitions, tests of the
-# readers) link rotor_io_internal, which is never installed.
+# readers) link rotor_io_internal; its headers are never installed (the target is exported only
+# as the static rotor_io's link dependency on toml++).
 add_library(rotor_io_internal INTERFACE)
-target_include_directories(rotor_io_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_include_directories(rotor_io_internal
+                           INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)
 target_link_libraries(rotor_io_internal INTERFACE tomlplusplus::tomlplusplus)
 target_link_libraries(rotor_io
   PUBLIC rotor_core
@@ -117,7 +121,8 @@ add_library(rotor_study STATIC
 )
 add_library(rotor::study ALIAS rotor_study)
 target_compile_features(rotor_study PUBLIC cxx_std_20)
-target_link_libraries(rotor_study PUBLIC rotor_io PRIVATE rotor_io_internal OpenMP::OpenMP_CXX rotor_warnings)
+target_link_libraries(rotor_study PUBLIC rotor_io
+                      PRIVATE rotor_io_internal OpenMP::OpenMP_CXX rotor_warnings)
 
 # The program version, from git describe when there is a checkout (no timestamps: reports are
 # reproducible), refreshed at every build (cmake/write_version.cmake).

@@ -57,6 +57,9 @@ add_executable(rotor
   cli/pdf_printer.cpp
   cli/study_command.cpp
   cli/result_warnings.cpp
+  cli/check_command.cpp
+  cli/new_command.cpp
+  cli/schema_command.cpp
 )
 target_link_libraries(rotor PRIVATE rotor::io rotor_io_internal rotor::study rotor::report CLI11::CLI11
                       fmt::fmt rotor_warnings)

@@ -12,6 +12,7 @@
 #include "report/render.hpp"
 #include "result_warnings.hpp"
 #include "rotor/case_results.hpp"
+#include "rotor/design_criteria.hpp"
 #include "rotor/io/case_file.hpp"
 #include "rotor/io/content_hash.hpp"
 #include "rotor/io/output_folder.hpp"
@@ -29,6 +30,7 @@ struct ReportOptions {
   bool html_links = false;  // --html-links: report.html links figures/*.svg instead of holding them
   bool pdf = false;         // --pdf: report.pdf printed from report.html
   std::filesystem::path chromium{};  // found before any solving when --pdf is given
+  std::string fail_on;  // --fail-on: "" or "criteria"
 };
 
 // Figures, report.html, report.md and (with --pdf) report.pdf into the staging folder: the PDF is
@@ -79,6 +81,7 @@ int definition_report(const std::string& path, const ReportOptions& options) {
 
 int design_report(const SourceText& source, const ReportOptions& options) {
   const CommonOptions& common = options.common;
+  const bool fail_on_criteria = options.fail_on == "criteria";
   const Case c = parse_case(source.text, source.path);
   OutputFolder::check_location(common.out_dir, c.name);  // a bad --out costs no solve
   const CaseResults results = run_case(c);
@@ -91,7 +94,17 @@ int design_report(const SourceText& source, const ReportOptions& options) {
   if (!common.quiet)
     fmt::print("{}: design report, {} figures -> {}\n", c.name, built.figures.size(),
                (folder.final_path() / "report.html").string());
-  return warn_about_results(c, results);
+  const int status = warn_about_results(c, results);
+  if (!fail_on_criteria) return status;
+  // --fail-on criteria: the CI gate (docs/ci.md). Its code wins over kNumericalFailure, whose
+  // warnings are printed above all the same.
+  const std::vector<CriterionFailure> failures = failed_criteria(c, results);
+  if (failures.empty()) return status;
+  fmt::print(stderr, "rotor: {} design criteri{} failed:\n", failures.size(),
+             failures.size() == 1 ? "on" : "a");
+  for (const CriterionFailure& f : failures)
+    fmt::print(stderr, "  {}: {}\n", f.criterion, f.message);
+  return kCriteriaFailed;
 }
 
 int report(ReportOptions options) {
@@ -104,8 +117,16 @@ int report(ReportOptions options) {
   // not "the [case] table is missing". Anything else is read as a case file.
   const toml::table root = parse_toml(source);
   const bool named_as_definition = fs::path(path).filename() == "report.toml";
-  if (root.contains("report") || (named_as_definition && !root.contains("case")))
+  if (root.contains("report") || (named_as_definition && !root.contains("case"))) {
+    if (!options.fail_on.empty()) {
+      fmt::print(stderr,
+                 "rotor: error: --fail-on criteria applies to a case file's design report, not "
+                 "to a report definition ({}) (see rotor report --help)\n",
+                 path);
+      return kBadInput;
+    }
     return definition_report(path, options);
+  }
   return design_report(source, options);
 }
 
@@ -136,6 +157,13 @@ void add_report_command(CLI::App& app, Action& action) {
       "(chromium on PATH, or the program ROTOR_CHROMIUM names; without it, exit code 2 "
       "before any solving)");
   command->add_flag("-q,--quiet", options->common.quiet, "Print nothing but warnings and errors");
+  command
+      ->add_option("--fail-on", options->fail_on,
+                   "criteria: exit with code 4 when a design criterion of the report fails "
+                   "(separation margin, amplitude limit A_vl, clearance, API 617 Level I), listing "
+                   "the failures on stderr; the report is written all the same (design reports "
+                   "of case files only)")
+      ->check(CLI::IsMember({"criteria"}));
   command->callback([options, &action] { action = [options] { return report(*options); }; });
 }
 
