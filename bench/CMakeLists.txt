@@ -26,4 +26,4 @@ rotor_add_benchmark(fe_response_bench SOURCES fe_response_bench.cpp LIBS rotor::
 rotor_add_benchmark(report_bench SOURCES report_bench.cpp LIBS rotor::report rotor::plot rotor::io)
 rotor_add_benchmark(beam_theory_sweep_bench SOURCES beam_theory_sweep_bench.cpp LIBS rotor::core)
 rotor_add_benchmark(campbell_bench SOURCES campbell_bench.cpp LIBS rotor::core)
-rotor_add_benchmark(study_bench SOURCES study_bench.cpp LIBS rotor::study)
+rotor_add_benchmark(study_bench SOURCES study_bench.cpp LIBS rotor::study rotor_io_internal)

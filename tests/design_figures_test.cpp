@@ -17,7 +17,7 @@
 namespace rotor::figures {
 namespace {
 
-DampedMode mode(double whirl_rpm, double log_decrement, int whirl) {
+DampedMode mode(double whirl_rpm, double log_decrement, Whirl whirl) {
   DampedMode m;
   m.whirl_frequency = rpm_to_rad_per_s(whirl_rpm);
   m.log_decrement = log_decrement;
@@ -42,11 +42,12 @@ TEST(CampbellChart, PointsByLogDecrementAndWhirlCrossingsAndOnsets) {
   CampbellDiagram d;
   d.points.resize(2);
   d.points[0].spin_speed = rpm_to_rad_per_s(1000);
-  d.points[0].modes = {mode(900, 0.5, -1), mode(1100, 0.05, +1)};
+  d.points[0].modes = {mode(900, 0.5, Whirl::kBackward), mode(1100, 0.05, Whirl::kForward)};
   d.points[1].spin_speed = rpm_to_rad_per_s(3000);
-  d.points[1].modes = {mode(800, 0.2, -1), mode(1200, -0.02, +1)};
-  d.crossings.push_back({1, rpm_to_rad_per_s(1150), +1, 0.03});
-  d.instabilities.push_back({1, rpm_to_rad_per_s(2500), rpm_to_rad_per_s(1180), +1, true});
+  d.points[1].modes = {mode(800, 0.2, Whirl::kBackward), mode(1200, -0.02, Whirl::kForward)};
+  d.crossings.push_back({1, rpm_to_rad_per_s(1150), Whirl::kForward, 0.03});
+  d.instabilities.push_back(
+      {1, rpm_to_rad_per_s(2500), rpm_to_rad_per_s(1180), Whirl::kForward, true});
   const plot::XYChart chart = campbell_chart(d);
   // Classes (palette): unstable vermillion 1, < 0.1 orange 4, < 0.3 sky blue 5, >= 0.3 green 2.
   EXPECT_EQ(markers_at(chart, 1000, 900, 2, false), 1);   // backward, 0.5

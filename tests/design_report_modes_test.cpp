@@ -90,8 +90,9 @@ TEST_F(TwoDiskRotor, AmplificationFactorIsOneOverTwiceTheDampedModesDampingRatio
     const double peak_speed = r.peaks[modes[m].peak].spin_speed;
     const DampedMode* forward = nullptr;
     for (const DampedMode& d : point.modes)
-      if (d.whirl > 0 && (!forward || std::abs(d.whirl_frequency - peak_speed) <
-                                          std::abs(forward->whirl_frequency - peak_speed)))
+      if (d.whirl == Whirl::kForward &&
+          (!forward || std::abs(d.whirl_frequency - peak_speed) <
+                           std::abs(forward->whirl_frequency - peak_speed)))
         forward = &d;
     ASSERT_NE(forward, nullptr);
     const double af = r.peak_bands[modes[m].peak].amplification_factor;

@@ -228,8 +228,8 @@ TEST(EigenAnalysis, GyroscopicDiskSplitsIntoForwardAndBackwardWhirl) {
   ASSERT_NE(backward, nullptr);
   EXPECT_TRUE(relatively_near(forward->whirl_frequency, wf, 1e-4));
   EXPECT_TRUE(relatively_near(backward->whirl_frequency, wb, 1e-4));
-  EXPECT_EQ(forward->whirl, 1);
-  EXPECT_EQ(backward->whirl, -1);
+  EXPECT_EQ(forward->whirl, Whirl::kForward);
+  EXPECT_EQ(backward->whirl, Whirl::kBackward);
 }
 
 // Timoshenko, stubby pinned-pinned shaft (L/D = 2): shear and rotary inertia lower the

@@ -143,9 +143,9 @@ TEST(AppliedCrossCoupling, SplitsTheJeffcottModesAsTheComplexCubicSays) {
     if (r.imag() < 0.0 && (backward == 0.0 || std::abs(r) < std::abs(backward))) backward = r;
   for (const DampedMode& m : modes.modes) {
     const std::complex<double> s = m.whirl == Whirl::kForward ? forward : std::conj(backward);
-    EXPECT_TRUE(relatively_near(m.whirl_frequency, s.imag(), 1e-5)) << m.whirl;
+    EXPECT_TRUE(relatively_near(m.whirl_frequency, s.imag(), 1e-5)) << to_string(m.whirl);
     EXPECT_TRUE(relatively_near(m.log_decrement, -2.0 * kPi * s.real() / s.imag(), 1e-5))
-        << m.whirl;
+        << to_string(m.whirl);
   }
   EXPECT_NE(modes.modes[0].whirl, modes.modes[1].whirl);
 }

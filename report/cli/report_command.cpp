@@ -30,7 +30,7 @@ struct ReportOptions {
   bool html_links = false;  // --html-links: report.html links figures/*.svg instead of holding them
   bool pdf = false;         // --pdf: report.pdf printed from report.html
   std::filesystem::path chromium{};  // found before any solving when --pdf is given
-  std::string fail_on;  // --fail-on: "" or "criteria"
+  std::string fail_on;               // --fail-on: "" or "criteria"
 };
 
 // Figures, report.html, report.md and (with --pdf) report.pdf into the staging folder: the PDF is

@@ -61,7 +61,6 @@ plot::XYChart response_chart(std::span<const ResponseCurve> curves,
              options.log_amplitude ? plot::ScaleKind::kLog10 : plot::ScaleKind::kLinear,
              options.amplitude_range};
   chart.markers = options.markers;
-  chart.legend = options.legend;
   if (options.phase) chart.lower = plot::LowerPanel{plot::phase_axis("Phase lag (deg)"), {}};
   int index = 0;
   for (const ResponseCurve& curve : curves) {

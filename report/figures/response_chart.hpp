@@ -38,7 +38,6 @@ struct ResponseChartOptions {
   std::optional<plot::Domain> amplitude_range{};  // plotted unit
   std::vector<plot::VerticalMarker> markers{};    // x in rpm
   std::vector<plot::Series> extra_series{};       // e.g. reference points, already markup
-  plot::LegendPlacement legend = plot::LegendPlacement::kAuto;
 };
 
 // The chart of `curves` (each over its response's speeds, converted to rpm). Singular speeds and

@@ -11,9 +11,7 @@ namespace {
 
 using figures::number_text;
 
-std::string whirl_word(int whirl) {
-  return whirl > 0 ? "forward" : whirl < 0 ? "backward" : "planar";
-}
+std::string whirl_word(Whirl whirl) { return std::string(to_string(whirl)); }
 
 const char* force_unit(const Case& c) { return c.units.system == UnitSystem::kUS ? "lbf" : "N"; }
 

@@ -238,6 +238,9 @@ BuiltReport build_design_report(const Case& c,
     rotor_section.blocks.push_back(table_block(sections_table(c)));
     if (!c.rotor.disks.empty()) rotor_section.blocks.push_back(table_block(disks_table(c)));
     rotor_section.blocks.push_back(table_block(bearings_table(c)));
+    // Speed-dependent bearings' coefficients over the sweep, beside their table.
+    for (Block& b : blocks_of(figures::StandardFigure::Kind::kBearingCoefficients))
+      rotor_section.blocks.push_back(std::move(b));
     if (!c.rotor.unbalances.empty())
       rotor_section.blocks.push_back(table_block(unbalance_table(c)));
   }
@@ -301,6 +304,9 @@ BuiltReport build_design_report(const Case& c,
     }
     for (Block& b : blocks_of(figures::StandardFigure::Kind::kModeShapes))
       section.blocks.push_back(std::move(b));
+    // The undamped critical speed map with the bearings' kxx and kyy over the sweep.
+    for (Block& b : blocks_of(figures::StandardFigure::Kind::kCriticalSpeedMap))
+      section.blocks.push_back(std::move(b));
     doc.sections.push_back(std::move(section));
   }
 
@@ -318,6 +324,9 @@ BuiltReport build_design_report(const Case& c,
     if (const std::string caveat = instability_caveat(c, results); !caveat.empty())
       section.blocks.push_back(prose_block(caveat));
     for (Block& b : blocks_of(figures::StandardFigure::Kind::kResponse))
+      section.blocks.push_back(std::move(b));
+    // The probes' readings (peak to peak) per unbalance case, with A_vl and the margin bands.
+    for (Block& b : blocks_of(figures::StandardFigure::Kind::kProbeResponse))
       section.blocks.push_back(std::move(b));
     doc.sections.push_back(std::move(section));
 

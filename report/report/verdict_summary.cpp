@@ -81,9 +81,7 @@ struct Row {
   Verdict verdict;
 };
 
-std::string whirl_word(int whirl) {
-  return whirl > 0 ? "forward" : whirl < 0 ? "backward" : "planar";
-}
+std::string whirl_word(Whirl whirl) { return std::string(to_string(whirl)); }
 
 void add_mode_rows(const Case& c, const CaseResults& r, std::vector<Row>& rows) {
   const std::vector<ModePeak> modes = mode_peaks(r.peaks);

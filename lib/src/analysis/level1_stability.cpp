@@ -76,7 +76,8 @@ Level1Point solve_point(const Rotor& rotor,
   point.applied_cross_coupling = applied_cross_coupling;
   point.status = modes.status;
   for (std::size_t m = 0; m < modes.modes.size(); ++m) {
-    if (modes.modes[m].whirl == Whirl::kForward && modes.modes[m].damping_ratio < kMaxFollowedDampingRatio) {
+    if (modes.modes[m].whirl == Whirl::kForward &&
+        modes.modes[m].damping_ratio < kMaxFollowedDampingRatio) {
       point.found = true;
       point.mode_index = m;
       point.mode = modes.modes[m];

@@ -16,6 +16,7 @@
 #include "rotor/io/case_table.hpp"
 #include "rotor/io/content_hash.hpp"
 #include "rotor/io/toml_reader.hpp"
+#include "rotor/study/apply_parameter.hpp"
 #include "rotor/study/design.hpp"
 #include "rotor/study/study_summary.hpp"
 

@@ -199,10 +199,9 @@ void draw(const OrbitGrid& grid, Canvas& canvas, double width, double height) {
   const double bar_pt = grid.own_scales ? 0.0 : bar * grid_k;
   const TextStyle note = text_style(kTheme.annotation_pt, HAlign::kLeft, VAlign::kMiddle);
   const std::string bar_label =
-      grid.own_scales
-          ? fmt::format("own scale per panel (±{}, lower left)", grid.unit)
-          : fmt::format("{} {}; panels ±{} {}", format_linear(bar, bar / 10.0), grid.unit,
-                        format_linear(extent, extent / 100.0), grid.unit);
+      grid.own_scales ? fmt::format("own scale per panel (±{}, lower left)", grid.unit)
+                      : fmt::format("{} {}; panels ±{} {}", format_linear(bar, bar / 10.0),
+                                    grid.unit, format_linear(extent, extent / 100.0), grid.unit);
   const std::string dot_label = "t = 0 (keyphasor)";
   const std::string fwd_label = "forward whirl";
   const std::string bwd_label = "backward whirl";

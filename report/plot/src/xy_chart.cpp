@@ -130,7 +130,7 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
   }
 
   std::vector<LegendEntry> entries;
-  if (chart.legend != LegendPlacement::kNone) collect_legend(chart.series, 0, entries);
+  collect_legend(chart.series, 0, entries);
   const Extents legend = legend_size(canvas, entries);
 
   const double tick_h = label_height(canvas);
@@ -183,14 +183,12 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
     return out;
   };
 
-  const bool outside = chart.legend == LegendPlacement::kOutside;
   const Extents legend_row = legend_row_size(canvas, entries);
   const double row_room = legend_row.height + kTheme.gap;
-  const double above = chart.legend == LegendPlacement::kAbove ? row_room : 0.0;
   int marker_rows = 0;
-  Layout layout = lay_out(outside, 0, above);
+  Layout layout = lay_out(false, 0, 0.0);
   place_marker_labels(canvas, layout.upper, chart.markers, marker_rows);
-  if (marker_rows > 0) layout = lay_out(outside, marker_rows, above);
+  if (marker_rows > 0) layout = lay_out(false, marker_rows, 0.0);
   if (!entries.empty()) {
     const PlotFrame& f = layout.upper;
     const Rect& a = f.area;
@@ -201,15 +199,10 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
         Point{a.right() - kLegendInset - legend.width, a.bottom() - kLegendInset - legend.height}};
     const auto fits =
         legend.width + 2 * kLegendInset <= a.width && legend.height + 2 * kLegendInset <= a.height;
-    switch (chart.legend) {
-      case LegendPlacement::kUpperRight:
-      case LegendPlacement::kUpperLeft:
-      case LegendPlacement::kLowerRight:
-      case LegendPlacement::kLowerLeft:
-        layout.legend_origin = corners[static_cast<std::size_t>(chart.legend) - 1];
-        layout.legend_visible = true;
-        break;
-      case LegendPlacement::kAuto: {
+    // The legend goes where it hides nothing: a corner, then another place inside the plot,
+    // then a row above it, then a column right of it.
+    const auto place_legend = [&] {
+      {
         std::vector<Point> obstacles;
         for (const Series& s : chart.series) sample_series(f, s, obstacles);
         for (const VerticalMarker& vm : chart.markers) {
@@ -251,7 +244,7 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
         if (fits && best_count == 0) {
           layout.legend_origin = candidates[best];
           layout.legend_visible = true;
-          break;
+          return;
         }
         // A one-row legend above the panel costs less room than a column at the right.
         if (legend_row.width <= a.width) {
@@ -260,24 +253,14 @@ void draw(const XYChart& chart, Canvas& canvas, double width, double height) {
           layout.legend_origin = {
               layout.upper.area.x + (layout.upper.area.width - legend_row.width) / 2.0, top};
           layout.legend_visible = true;
-          break;
+          return;
         }
         layout = lay_out(true, marker_rows, 0.0);
-        [[fallthrough]];
-      }
-      case LegendPlacement::kOutside:
         layout.legend_origin = {layout.upper.area.right() + kTheme.gap, layout.upper.area.y};
         layout.legend_visible = true;
-        break;
-      case LegendPlacement::kAbove:
-        layout.legend_row = true;
-        layout.legend_origin = {
-            layout.upper.area.x + (layout.upper.area.width - legend_row.width) / 2.0, top};
-        layout.legend_visible = true;
-        break;
-      case LegendPlacement::kNone:
-        break;
-    }
+      }
+    };
+    place_legend();
   }
 
   const PlotFrame& up = layout.upper;

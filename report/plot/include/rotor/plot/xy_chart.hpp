@@ -27,19 +27,6 @@ struct XBand {
   double tint = 0.85;
 };
 
-// Where the legend goes. kOutside is a column right of the plot, kAbove a single row between
-// the title and the plot.
-enum class LegendPlacement {
-  kAuto,
-  kUpperRight,
-  kUpperLeft,
-  kLowerLeft,
-  kLowerRight,
-  kOutside,
-  kAbove,
-  kNone
-};
-
 // A panel below the main one sharing its x axis (the phase half of a Bode plot).
 struct LowerPanel {
   Axis y{};
@@ -50,7 +37,7 @@ struct LowerPanel {
 
 // A Cartesian chart: response curves, critical speed maps, Campbell diagrams, coefficients
 // against speed. With `lower` it becomes a two-panel chart whose x tick labels appear only
-// under the lower panel. The legend lists the labelled series of the main panel; kAuto puts it
+// under the lower panel. The legend lists the labelled series of the main panel; it goes
 // inside the main panel where it hides no data point, line or marker line (corners first,
 // then edge and inner positions), else in a row above the plot, else in a column at the right.
 struct XYChart {
@@ -64,7 +51,6 @@ struct XYChart {
   // a critical speed map.
   std::vector<XBand> y_bands{};
   std::optional<LowerPanel> lower{};
-  LegendPlacement legend = LegendPlacement::kAuto;
 };
 
 // Draws `chart` filling a `width` x `height` point area whose top-left is the canvas origin.
