@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "figures/labels.hpp"
 #include "rotor/analysis/probe.hpp"
@@ -68,22 +70,23 @@ plot::XYChart probe_response_chart(const Case& c,
         chart.bands.push_back({op.to_rpm, op.to_rpm * (1.0 + m.required_percent / 100.0), 4, 0.8});
     }
     chart.bands.push_back({op.from_rpm, op.to_rpm, 6, 0.88});
-    for (std::size_t i = 0; i < c.probes.size(); ++i)
-      for (const ProbeCheck& check : checks.probes) {
-        if (check.unbalance_case != unbalance_case || check.probe != c.probes[i].name) continue;
-        plot::Series limit;
-        limit.label =
-            i == 0 ? fmt::format("A<sub>vl</sub> = {} {}",
-                                 number_text(check.limit * unit.per_metre, 3), markup(unit.name))
-                   : "";
-        limit.x = {op.from_rpm, op.to_rpm};
-        limit.y = {check.limit * unit.per_metre, check.limit * unit.per_metre};
-        limit.colour = static_cast<int>(i);
-        limit.dash = {6.0, 3.0};
-        limit.line_width = 1.2;
-        chart.series.push_back(std::move(limit));
-        break;
-      }
+    // A_vl depends on the MCS only (API 617), so every probe has the same limit: one black
+    // dashed line (the smallest, should a probe ever carry another), not one per probe colour.
+    std::optional<double> limit_value;
+    for (const ProbeCheck& check : checks.probes)
+      if (check.unbalance_case == unbalance_case)
+        limit_value = std::min(limit_value.value_or(check.limit), check.limit);
+    if (limit_value) {
+      plot::Series limit;
+      limit.label = fmt::format("A<sub>vl</sub> = {} {}",
+                                number_text(*limit_value * unit.per_metre, 3), markup(unit.name));
+      limit.x = {op.from_rpm, op.to_rpm};
+      limit.y = {*limit_value * unit.per_metre, *limit_value * unit.per_metre};
+      limit.colour = 6;  // black (Theme::palette)
+      limit.dash = {6.0, 3.0};
+      limit.line_width = 1.2;
+      chart.series.push_back(std::move(limit));
+    }
   }
   return chart;
 }
