@@ -13,9 +13,11 @@
 
 #include "figures/labels.hpp"
 #include "report/design_report.hpp"
+#include "report/markdown.hpp"
 #include "report/render.hpp"
 #include "report/verdict_summary.hpp"
 #include "rotor/case_results.hpp"
+#include "rotor/design_criteria.hpp"
 #include "rotor/io/case_file.hpp"
 #include "rotor/io/result_files.hpp"
 
@@ -33,11 +35,13 @@ class CompressorDesignReport : public ::testing::Test {
     built_ = new BuiltReport(build_design_report(c, r, "0123456789abcdef"));
     summary_ = new json(json::parse(summary_json(c, r)));
     md_ = new std::string(render_markdown(built_->document));
+    failures_ = new std::vector<CriterionFailure>(failed_criteria(c, r));
   }
   static void TearDownTestSuite() {
     delete built_;
     delete summary_;
     delete md_;
+    delete failures_;
   }
   static const Table* table(const std::string& id) {
     for (const ReportSection& s : built_->document.sections)
@@ -55,9 +59,11 @@ class CompressorDesignReport : public ::testing::Test {
   static BuiltReport* built_;
   static json* summary_;
   static std::string* md_;
+  static std::vector<CriterionFailure>* failures_;
 };
 BuiltReport* CompressorDesignReport::built_ = nullptr;
 json* CompressorDesignReport::summary_ = nullptr;
+std::vector<CriterionFailure>* CompressorDesignReport::failures_ = nullptr;
 std::string* CompressorDesignReport::md_ = nullptr;
 
 // Verdict table columns.
@@ -206,6 +212,30 @@ TEST_F(CompressorDesignReport, NoSentenceContradictsTheTable) {
   EXPECT_EQ(md_->find("checks pass."), std::string::npos);
   EXPECT_EQ(md_->find("gives no operating speed range"), std::string::npos);
   EXPECT_EQ(md_->find("No operating range is given"), std::string::npos);
+}
+
+// The report and the CI gate (rotor report --fail-on criteria, design_criteria.hpp) cannot
+// disagree: every failing criterion of the nominal bearings is a "fail" row of its kind, and
+// every bearing set's failure is listed under the table with the gate's own words.
+TEST_F(CompressorDesignReport, EveryFailureOfTheGateIsInTheReport) {
+  const Table& t = *table(kVerdictTableId);
+  ASSERT_FALSE(failures_->empty());  // Level I at least (Q0/Q_A = 0.64)
+  for (const CriterionFailure& f : *failures_) {
+    if (f.message.rfind("bearing set '", 0) == 0) {
+      EXPECT_NE(md_->find(escape_markdown(f.message)), std::string::npos) << f.message;
+      continue;
+    }
+    // The verdict table's Check column names each criterion so (verdict_summary.cpp).
+    const std::string kind = f.criterion == "Level I"             ? "Level I"
+                             : f.criterion == "separation margin" ? "separation margin"
+                             : f.criterion == "amplitude limit"   ? "A_vl"
+                                                                  : "Clearance";
+    bool found = false;
+    for (const auto& row : t.rows)
+      if (row[kCheck].text.find(kind) != std::string::npos && row[kVerdict].tone == "fail")
+        found = true;
+    EXPECT_TRUE(found) << f.criterion << ": " << f.message;
+  }
 }
 
 }  // namespace

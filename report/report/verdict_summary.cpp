@@ -7,10 +7,12 @@
 
 #include "figures/labels.hpp"
 #include "report/analysis_sections.hpp"
+#include "report/markdown.hpp"
 #include "report/mode_peaks.hpp"
 #include "report/render.hpp"
 #include "rotor/analysis/api_unbalance.hpp"
 #include "rotor/conventions.hpp"
+#include "rotor/design_criteria.hpp"
 
 namespace rotor::report {
 namespace {
@@ -285,6 +287,19 @@ std::string verdict_sentence(const std::vector<Row>& rows) {
   return s;
 }
 
+// The beam theory as the field names it ("Bernoulli–Euler", not the key value "euler").
+std::string beam_theory_name(BeamTheory beam) {
+  switch (beam) {
+    case BeamTheory::kEulerBernoulli:
+      return "Bernoulli–Euler";
+    case BeamTheory::kRayleigh:
+      return "Rayleigh";
+    case BeamTheory::kTimoshenko:
+      return "Timoshenko";
+  }
+  return "";
+}
+
 std::string model_text(const Case& c) {
   std::size_t elements = 0;
   for (const Section& s : c.rotor.sections) elements += static_cast<std::size_t>(s.elements);
@@ -294,12 +309,12 @@ std::string model_text(const Case& c) {
           "The unbalance response is solved with exact distributed-mass dynamic stiffness "
           "elements ({} beam theory): one exact element per section, {} sections, shapes sampled "
           "in their {} elements; critical speeds by the Wittrick–Williams count",
-          to_string(c.analysis.fe.beam), c.rotor.sections.size(), elements);
+          beam_theory_name(c.analysis.fe.beam), c.rotor.sections.size(), elements);
     case Formulation::kFiniteElement:
       return fmt::format(
           "The unbalance response is solved with finite elements ({} beam theory, {} sections); "
           "critical speeds by the exact Wittrick–Williams count",
-          to_string(c.analysis.fe.beam), c.rotor.sections.size());
+          beam_theory_name(c.analysis.fe.beam), c.rotor.sections.size());
     case Formulation::kOneMass:
       break;
   }
@@ -356,7 +371,7 @@ ReportSection verdict_summary_section(const Case& c, const CaseResults& r) {
     if (c.operating->trip_rpm) d.set("trip", fmt::format("{:g}", *c.operating->trip_rpm));
   }
   d.set("model", model_text(c));
-  d.set("beam", to_string(c.analysis.fe.beam));
+  d.set("beam", beam_theory_name(c.analysis.fe.beam));
   d.set("mesh", c.analysis.fe.elements_per_section == 0
                     ? std::string("each section's own elements")
                     : fmt::format("{} elements per section", c.analysis.fe.elements_per_section));
@@ -369,6 +384,16 @@ ReportSection verdict_summary_section(const Case& c, const CaseResults& r) {
   for (const BearingSet& s : c.bearing_sets) sets.push_back(s.name);
   d.set("has_bearing_sets", !sets.empty());
   d.set("bearing_sets", joined(sets));
+  // The bearing sets' failed criteria, as `rotor report --fail-on criteria` lists them
+  // (design_criteria.hpp): the same list the CI gate fails on, so the report cannot read as a
+  // pass where the gate fails.
+  std::string set_failures;
+  for (const CriterionFailure& f : failed_criteria(c, r))
+    if (f.message.rfind("bearing set '", 0) == 0)
+      set_failures +=
+          fmt::format("- {}: {}\n", escape_markdown(f.criterion), escape_markdown(f.message));
+  d.set("has_set_failures", !set_failures.empty());
+  d.set("set_failures", set_failures);
 
   ReportSection section{
       "summary", "Summary and verdicts", {prose_block(render_prose("prose/design_summary.md", d))}};
