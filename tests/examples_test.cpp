@@ -27,8 +27,10 @@ std::vector<fs::path> examples() {
   return files;
 }
 
-nlohmann::json summary_of(const fs::path& file, int* exit_code) {
-  const fs::path out = kOut / file.stem();
+// Runs `file` into kOut/<test>/<file stem>: each test its own folder, since ctest -j runs the
+// tests of this file at the same time and a shared folder would be replaced under the other.
+nlohmann::json summary_of(const fs::path& file, const std::string& test, int* exit_code) {
+  const fs::path out = kOut / test / file.stem();
   fs::remove_all(out);
   const std::string command = std::string(ROTOR_EXECUTABLE) + " run " + file.string() + " --out " +
                               out.string() + " --quiet >/dev/null 2>&1";
@@ -47,7 +49,7 @@ TEST(Examples, EveryExampleRuns) {
   ASSERT_GE(files.size(), 5u);
   for (const fs::path& file : files) {
     int code = -1;
-    const nlohmann::json summary = summary_of(file, &code);
+    const nlohmann::json summary = summary_of(file, "every", &code);
     EXPECT_EQ(code, 0) << file;
     EXPECT_TRUE(summary.contains("case")) << file;
   }
@@ -56,7 +58,7 @@ TEST(Examples, EveryExampleRuns) {
 TEST(Examples, TheApiCompressorUsesEveryTableOfTheLateralStudy) {
   int code = -1;
   const nlohmann::json s =
-      summary_of(fs::path(ROTOR_CASES_DIR) / "examples" / "api-compressor.toml", &code);
+      summary_of(fs::path(ROTOR_CASES_DIR) / "examples" / "api-compressor.toml", "api", &code);
   ASSERT_EQ(code, 0);
   for (const char* key : {"static", "operating", "unbalance_cases", "checks", "stability",
                           "bearing_sets", "critical_speeds_rpm", "campbell"})
